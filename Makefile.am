@@ -158,7 +158,7 @@ src_torsolab_LDADD = $(TUI_LIBS)
 modelsdir = $(pkgdatadir)/models
 dist_models_DATA = \
 	data/models/seated-torso.ini \
-	data/models/seated-torso-geometry.ini \
+	data/models/seated-torso-estimate.ini \
 	data/models/seated-torso-endstops.ini
 
 seatsdir = $(pkgdatadir)/seats
@@ -503,7 +503,7 @@ installcheck-local:
 ## by hand (`make figures` after a change that moves them)
 ## ---------------------------------------------------------------
 FIGURES = doc/figures/modes.png doc/figures/frf.png doc/figures/impact.png \
-	doc/figures/impact-geometry.png doc/figures/application.txt doc/figures/lesson.txt
+	doc/figures/impact-estimate.png doc/figures/application.txt doc/figures/lesson.txt
 ## the calibration study's figures (doc/impact-comparison.md): from a 10^4-run
 ## study, scripts/abc-figures.sh, not remade by `make figures` (11 minutes here)
 STUDY_FIGURES = doc/figures/abc-sobol.png doc/figures/abc-accept.png
@@ -519,8 +519,8 @@ figures: src/torsolab
 	TORSOLAB_DATADIR='$(abs_top_srcdir)/data' src/torsolab plot impact --force \
 		-o $(srcdir)/doc/figures/impact.png
 	TORSOLAB_DATADIR='$(abs_top_srcdir)/data' src/torsolab plot impact --force \
-		-m $(abs_top_srcdir)/data/models/seated-torso-geometry.ini \
-		-o $(srcdir)/doc/figures/impact-geometry.png
+		-m $(abs_top_srcdir)/data/models/seated-torso-estimate.ini \
+		-o $(srcdir)/doc/figures/impact-estimate.png
 	TORSOLAB='$(abs_top_builddir)/src/torsolab' TORSOLAB_DATADIR='$(abs_top_srcdir)/data' \
 		$(SHELL) $(srcdir)/doc/figures/capture.sh $(srcdir)/doc/figures/application.txt
 	TORSOLAB='$(abs_top_builddir)/src/torsolab' TORSOLAB_DATADIR='$(abs_top_srcdir)/data' \

@@ -1,6 +1,7 @@
 /*
- * bench_identify.c - the identification the default model's file names
- * (torsolab identify on seated-torso.ini: S2, L3, T11, T6 against
+ * bench_identify.c - the identifications the shipped models' files name, on
+ * seated-torso-estimate.ini, from which the default is made (torsolab
+ * identify -m seated-torso-estimate: S2, L3, T11, T6 against
  * Kitazaki & Griffin, default options: 32 starts), and the head-neck T1
  * identification, each from setup to conclusion, and the Pareto front of
  * the first (identify --front: 13 weights, 8 starts each), and the fit with
@@ -82,14 +83,14 @@ main(void)
 	tl_error err;
 	tl_identify *w = tl_identify_alloc();
 
-	if (w == NULL || tl_data_find("models", TL_DEFAULT_MODEL, NULL, path, sizeof path,
+	if (w == NULL || tl_data_find("models", "seated-torso-estimate", NULL, path, sizeof path,
 				      &err) != TL_OK ||
 	    tl_model_read(path, &m, &err) != TL_OK || load_targets(&m, m.targets, &kg, &err) ||
 	    load_targets(&m, "willinger-bourdet-head-neck", &hn, &err)) {
 		fprintf(stderr, "bench_identify: %s\n", w ? err.text : "out of memory");
 		return 1;
 	}
-	run("identify S2 L3 T11 T6 against Kitazaki & Griffin (default model)", &m, &kg, trunk, 4,
+	run("identify S2 L3 T11 T6 against Kitazaki & Griffin (estimate model)", &m, &kg, trunk, 4,
 	    w);
 	run("identify T1 against the head-neck mode", &m, &hn, t1, 1, w);
 	{
@@ -108,7 +109,7 @@ main(void)
 			times[i] = bench_now() - t0;
 		}
 		if (fr) {
-			report("identify --front (13 weights x 8 starts, default model)", times,
+			report("identify --front (13 weights x 8 starts, estimate model)", times,
 			       FRONT_RUNS);
 			printf("  %d stationary points, %d on the front; status: %s\n", fr->ncandidates,
 			       fr->npoints, tl_strerror(st));

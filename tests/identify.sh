@@ -35,7 +35,8 @@ status() {	# status WANT DESCRIPTION ARGS...: torsolab ARGS must exit WANT
 	fi
 }
 
-cp "$DATA/models/seated-torso.ini" "$tmp/model.ini"
+# the estimate-geometry model: the default is made from it (--geometry below)
+cp "$DATA/models/seated-torso-estimate.ini" "$tmp/model.ini"
 # the model names its targets by bare name: they are found in the data dir
 cp "$tmp/model.ini" "$tmp/orig.ini"
 
@@ -140,7 +141,7 @@ check "every geometric value within one prior sd" awk '
 	END { exit bad }' "$tmp/out"
 check "the fit reaches Table 1" grep -q "^Fit reached every target within tolerance" "$tmp/out"
 status 0 "the geometry model reads back" modes -m "$tmp/geom.ini"
-check "the shipped seated-torso-geometry.ini is that answer (6 digits)" awk '
+check "the shipped default seated-torso.ini is that answer (6 digits)" awk '
 	FNR == 1 { file++ }
 	/^\[/ { sec = $0 }
 	/^(stiffness|damping|length|angle|cg_axial|cg_anterior) = / {
@@ -148,7 +149,7 @@ check "the shipped seated-torso-geometry.ini is that answer (6 digits)" awk '
 		if (file == 1) want[k] = v
 		else if (k in want) { d = v - want[k]; if (d < 0) d = -d
 			s = want[k] < 0 ? -want[k] : want[k]; if (d > 1e-5 * s + 1e-12) bad = 1; n++ } }
-	END { exit bad || n < 30 }' "$tmp/geom.ini" "$DATA/models/seated-torso-geometry.ini"
+	END { exit bad || n < 30 }' "$tmp/geom.ini" "$DATA/models/seated-torso.ini"
 status 2 "--slow-mode without --geometry" identify -m "$tmp/model.ini" --slow-mode 0.38
 status 2 "--slow-mode 0" identify -m "$tmp/model.ini" --geometry --slow-mode 0
 printf '[segment nowhere]\nangle_sd = 5\n' >"$tmp/badpriors.ini"

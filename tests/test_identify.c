@@ -3,7 +3,9 @@
  * (analysis.h): analytic Jacobian against central differences, recovery of
  * known parameters from targets the model itself produced (seeded random
  * models), bounds, unreachable and singular problems, the head-neck joint
- * against its closed form, and the shipped model against its own fit.
+ * against its closed form, and the shipped estimate-geometry model
+ * (seated-torso-estimate.ini) against its own fit (the default model, its
+ * geometry fitted too, is checked against its command in tests/identify.sh).
  */
 #include "config.h"
 #include "check.h"
@@ -523,7 +525,7 @@ main(void)
 
 	if (top == NULL)
 		top = ".";
-	snprintf(model_path, sizeof model_path, "%s/data/models/seated-torso.ini", top);
+	snprintf(model_path, sizeof model_path, "%s/data/models/seated-torso-estimate.ini", top);
 	snprintf(kitazaki_path, sizeof kitazaki_path, "%s/data/targets/kitazaki-griffin-1998.ini",
 		 top);
 	snprintf(headneck_path, sizeof headneck_path,

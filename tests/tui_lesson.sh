@@ -206,11 +206,11 @@ nic_at() {
 	ev "$TMPD/b.txt" --eval 'impact(nic_max)'
 }
 NIC20=$(nic_at 0.02)
-NIC40=$(nic_at 0.04)
-NIC20_1=$(printf '%.1f' "$NIC20")
-NIC40_1=$(printf '%.1f' "$NIC40")
+NIC30=$(nic_at 0.03)
+NIC20_1=$(printf '%.4g' "$NIC20")
+NIC30_1=$(printf '%.4g' "$NIC30")
 checks=$((checks + 1))
-[ -n "$NIC20" ] && [ -n "$NIC40" ] || fail "setup: NIC at 20 and 40 mm: '$NIC20' '$NIC40'"
+[ -n "$NIC20" ] && [ -n "$NIC30" ] || fail "setup: NIC at 20 and 30 mm: '$NIC20' '$NIC30'"
 start_app lesson 9
 expect_screen "lesson 09-nic-seat-study" "lesson 9 opens" 20
 expect_screen "task 1/3: open" "its first task is open" 20
@@ -237,11 +237,11 @@ expect_screen "Task 1 of 3  open" "still open at 20 mm"
 keys Enter
 expect_screen "seat.head_restraint.backset [m] =" "Enter asks again"
 keys C-u
-type_text "0.04"
+type_text "0.03"
 keys Enter
-expect_screen "head_restraint.backset 0.02 -> 0.04 m" "the backset is set again"
-expect_screen "ok: nic is $NIC40_1" "the check shows the NIC at 40 mm ($NIC40)" 20
-expect_screen "Task 1 of 3  met" "a head restraint 40 mm from the head meets task 1 (the impact ran)" 20
+expect_screen "head_restraint.backset 0.02 -> 0.03 m" "the backset is set again"
+expect_screen "ok: nic is $NIC30_1" "the check shows the NIC at 30 mm ($NIC30)" 20
+expect_screen "Task 1 of 3  met" "a head restraint 30 mm from the head meets task 1 (the impact ran)" 20
 keys Up
 keys +
 expect_screen "Task 1 of 3  rule broken" "another seat parameter breaks the rule" 20
