@@ -17,9 +17,17 @@ checks=$((checks + 1))
 checks=$((checks + 1))
 awk 'length($0) > 78 { exit 1 }' "$TMPD/out" || fail "plot impact --ascii: a line over 78 columns"
 expect_stdout "Rear impact: flexible vs rigid torso; Euro NCAP medium" "the title names both runs and the pulse"
+# at 78 columns the panel titles drop "Fig. " rather than cut a word, a
+# title still too long ends in "~" at a blank, and the legend, too wide for
+# a panel's header, takes the figure's bottom row whole (issue 14 item 21)
 for p in 14a 14b 14c 15a 15b 15c; do
-	expect_stdout "Fig. $p:" "panel $p"
+	expect_stdout "$p: " "panel $p"
 done
+expect_stdout "14a: T1 x-acceleration" "a title that fits without 'Fig. ' is whole"
+expect_stdout "15a: C1-T1 relative~" "a title too long is cut at a blank, marked"
+expect_stdout "... sled" "the legend names the sled"
+expect_stdout "flexible torso" "the legend names the flexible torso"
+expect_stdout "rigid torso" "the legend names the rigid torso"
 # both curves: the first run's glyph '*' and the second's 'o' in the plot
 # areas (below the header rows)
 checks=$((checks + 1))

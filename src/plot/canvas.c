@@ -318,7 +318,10 @@ put_text(tl_canvas *c, int col, int row, const char *s, int attr, int maxcells)
  * Text centred in [col, col + width).  A text too long is cut after its
  * last part that fits -- before a ", ", "; ", " (" or " - " -- rather than
  * in the middle of a word or a number ("mode 1: 1.00 Hz", not
- * "mode 1: 1.00 Hz, z"); without such a place it is cut at the width.
+ * "mode 1: 1.00 Hz, z").  Without such a place a paper-figure title drops
+ * its "Fig. " ("14a: T1 x-acceleration", the panel's number kept), and what
+ * still does not fit is cut at its last blank that leaves room for a "~"
+ * saying so; a single word too long is cut at the width.
  */
 static void
 put_centred(tl_canvas *c, int col, int row, int width, const char *s, int attr)
@@ -328,6 +331,10 @@ put_centred(tl_canvas *c, int col, int row, int width, const char *s, int attr)
 	int n = text_cells(s);
 	int start;
 
+	if (n > width && strncmp(s, "Fig. ", 5) == 0 && strchr(s, ':') != NULL) {
+		s += 5;
+		n = text_cells(s);
+	}
 	if (n > width && strlen(s) < sizeof cut) {
 		size_t best = 0;
 		for (size_t k = 0; k < sizeof seps / sizeof seps[0]; k++)
@@ -343,6 +350,22 @@ put_centred(tl_canvas *c, int col, int row, int width, const char *s, int attr)
 			cut[best] = '\0';
 			s = cut;
 			n = text_cells(s);
+		} else {
+			/* the last blank before which the text and a "~" fit */
+			for (const char *q = strchr(s, ' '); q; q = strchr(q + 1, ' ')) {
+				size_t len = (size_t)(q - s);
+				memcpy(cut, s, len);
+				cut[len] = '\0';
+				if (text_cells(cut) + 1 <= width && len > best)
+					best = len;
+			}
+			if (best > 0) {
+				memcpy(cut, s, best);
+				cut[best] = '~';
+				cut[best + 1] = '\0';
+				s = cut;
+				n = text_cells(s);
+			}
 		}
 	}
 	start = n < width ? col + (width - n) / 2 : col;
@@ -1018,13 +1041,17 @@ tl_canvas_draw(tl_canvas *c, const tl_figure *fig, int frame, tl_text_mode mode,
 				      fig->note, TL_ATTR_LABEL);
 		bottom -= rows_n;
 	}
-	/* a legend the figure wants below the panels gets a row there when it fits */
+	/* a legend the figure wants below the panels gets a row there when it
+	 * fits; so does one too wide for its panel's header (a grid of narrow
+	 * panels on a 78-column pipe), which would otherwise be cut */
 	c->legend_below = -1;
+	choose_grid(fig, c->w, bottom - top, &rows, &cols);
 	for (int i = 0; i < fig->npanels && c->legend_below < 0; i++) {
 		const tl_panel *p = &fig->panel[i];
 		int lw = legend_width(p);
-		if (p->legend && p->legend_pos == TL_LEGEND_BELOW && lw > 0 && lw <= c->w &&
-		    bottom - top > LEGEND_BELOW_MIN_ROWS) {
+		int too_wide = cols > 0 && lw > c->w / cols - 1;
+		if (p->legend && (p->legend_pos == TL_LEGEND_BELOW || too_wide) && lw > 0 &&
+		    lw <= c->w && bottom - top > LEGEND_BELOW_MIN_ROWS) {
 			c->legend_below = i;
 			draw_legend(c, p, (c->w - lw) / 2, --bottom, lw);
 		}
