@@ -202,7 +202,8 @@ dist_lessons_DATA = \
 	lessons/06-kitazaki.txt \
 	lessons/07-pulse-and-seat.txt \
 	lessons/08-flexible-rigid.txt \
-	lessons/09-nic-seat-study.txt
+	lessons/09-nic-seat-study.txt \
+	lessons/10-gravity-stiffness.txt
 lessonmodelsdir = $(pkgdatadir)/lessons/models
 dist_lessonmodels_DATA = \
 	lessons/models/head-on-t1.ini \
