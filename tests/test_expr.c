@@ -135,9 +135,86 @@ test_function_table(void)
 	}
 }
 
+/*
+ * The shock response with damping against the closed form of a rectangular
+ * pulse a0 for T0: the step response -z = (a0/w^2) [1 - e^(-zeta w t) (cos wd t
+ * + zeta w/wd sin wd t)], z' = -(a0/wd) e^(-zeta w t) sin wd t, and after T0
+ * the same minus the step delayed by T0; x'' = -(2 zeta w z' + w^2 z).
+ */
+static double
+step_z(double a0, double w, double zeta, double t, double *zd)
+{
+	double wd = w * sqrt(1 - zeta * zeta), e = exp(-zeta * w * t);
+
+	if (t <= 0) {
+		*zd = 0;
+		return 0;
+	}
+	*zd = -(a0 / wd) * e * sin(wd * t);
+	return -(a0 / (w * w)) * (1 - e * (cos(wd * t) + zeta * w / wd * sin(wd * t)));
+}
+
+static void
+test_shock_rectangle(void)
+{
+	static const double zetas[] = { 0.0, 0.05, 0.3, 0.7 };
+	static const double fs[] = { 3.0, 11.0, 25.0 };
+	const double a0 = 50, T0 = 0.08;
+	enum { N = 2001 };
+	static double a[N];
+	tl_error err;
+
+	for (int i = 0; i < N; i++)
+		a[i] = a0;
+	for (size_t iz = 0; iz < sizeof zetas / sizeof zetas[0]; iz++)
+		for (size_t jf = 0; jf < sizeof fs / sizeof fs[0]; jf++) {
+			double zeta = zetas[iz], w = 2 * M_PI * fs[jf];
+			double pk = 0, res = 0, trav = 0, tend = T0 + 3 * 2 * M_PI / w;
+			tl_expr_shock r;
+			char what[96];
+
+			/* during the pulse on [0, T0], after it on [T0, tend] (the absolute
+			   acceleration is continuous at T0) */
+			for (int j = 0; j <= 400000; j++) {
+				int during = j <= 200000;
+				double t = during ? T0 * j / 200000.0 : T0 + (tend - T0) * (j - 200000) / 200000.0;
+				double zd1, zd2;
+				double z = step_z(a0, w, zeta, t, &zd1) - step_z(a0, w, zeta, t - T0, &zd2);
+				double acc = fabs(2 * zeta * w * (zd1 - zd2) + w * w * z);
+				if (during)
+					pk = fmax(pk, acc);
+				if (j >= 200000)
+					res = fmax(res, acc);
+				trav = fmax(trav, -z);
+			}
+			CHECK(tl_expr_shock_response(a, N, T0 / (N - 1), fs[jf], zeta, &r, &err) == TL_OK,
+			      "shock response: %s", err.text);
+			snprintf(what, sizeof what, "rectangle primary, f %g, zeta %g", fs[jf], zeta);
+			CHECK_ABS(what, r.primary, pk, 1e-5 * a0);
+			snprintf(what, sizeof what, "rectangle residual, f %g, zeta %g", fs[jf], zeta);
+			CHECK_ABS(what, r.residual, res, 1e-5 * a0);
+			snprintf(what, sizeof what, "rectangle travel, f %g, zeta %g", fs[jf], zeta);
+			CHECK_REL(what, r.travel, trav, 1e-5);
+		}
+	/* the undamped rectangle's closed forms: travel 2 a0/w^2 when the pulse
+	   lasts past half a period, residual 2 a0 |sin(w T0/2)| */
+	{
+		tl_expr_shock r;
+		double w = 2 * M_PI * 11.0;
+		tl_expr_shock_response(a, N, T0 / (N - 1), 11.0, 0, &r, &err);
+		CHECK_REL("undamped rectangle travel", r.travel, 2 * a0 / (w * w), 1e-6);
+		CHECK_REL("undamped rectangle residual", r.residual, 2 * a0 * fabs(sin(w * T0 / 2)), 1e-6);
+	}
+	CHECK(tl_expr_shock_response(a, N, T0 / (N - 1), 5, 1.0, &(tl_expr_shock){ 0 }, &err) ==
+		      TL_ERR_RANGE, "zeta = 1 is refused");
+	CHECK(tl_expr_shock_response(a, N, T0 / (N - 1), -1, 0.1, &(tl_expr_shock){ 0 }, &err) ==
+		      TL_ERR_RANGE, "a negative frequency is refused");
+}
+
 int
 main(void)
 {
+	test_shock_rectangle();
 	test_let_chain();
 	test_function_table();
 	return check_done("test_expr");

@@ -532,6 +532,38 @@ test_seated(void)
 			CHECK_ABS(e, EV(e), want, 2e-6);
 		}
 	}
+	/* the shock spectra of the haversine a_p sin^2(pi t/T), undamped, against the
+	   closed form: from rest the absolute acceleration is a_p [(1 - cos w t)/2 - R
+	   (cos(2 pi t/T) - cos w t)/2], R = (fT)^2/((fT)^2 - 1), during the pulse; after
+	   it the amplitude is w |A(f)| (A the pulse's Fourier transform); the travel
+	   -z = x''/w^2 */
+	{
+		static const double fts[] = { 0.5, 1.5, 1.82, 2.0, 2.5, 4.0 };
+		double ap = EV("pulse_peak"), dv = EV("pulse_dv");
+		for (size_t i = 0; i < sizeof fts / sizeof fts[0]; i++) {
+			double x = fts[i], om = 2 * M_PI * x / T, R = x * x / (x * x - 1), pk = 0, spk = 0;
+			double res = om * dv * fabs(sin(M_PI * x) / (M_PI * x)) / fabs(1 - x * x);
+			char e[96];
+			for (int j = 0; j <= 200000; j++) {
+				double t = T * j / 200000.0;
+				double acc = ap * ((1 - cos(om * t)) / 2 - R * (cos(2 * M_PI * t / T) - cos(om * t)) / 2);
+				pk = fmax(pk, fabs(acc));
+				spk = fmax(spk, acc);
+			}
+			snprintf(e, sizeof e, "shock_primary(%.17g/pulse_duration, 0)", x);
+			CHECK_REL(e, EV(e), pk, 2e-6);
+			snprintf(e, sizeof e, "shock_residual(%.17g/pulse_duration, 0)", x);
+			CHECK_ABS(e, EV(e), res, 2e-6 * ap);
+			snprintf(e, sizeof e, "shock_travel(%.17g/pulse_duration, 0)", x);
+			CHECK_REL(e, EV(e), fmax(spk, res) / (om * om), 2e-6);
+		}
+		CHECK(tl_lesson_eval_string(l, run, "shock_primary(5, 1)", &v, &err) != TL_OK &&
+			      strstr(err.text, "damping ratio") != NULL,
+		      "shock_primary with zeta = 1: %s", err.text);
+		CHECK(tl_lesson_eval_string(l, run, "shock_travel(0, 0.1)", &v, &err) != TL_OK &&
+			      strstr(err.text, "frequency") != NULL,
+		      "shock_travel at 0 Hz: %s", err.text);
+	}
 	/* the 10-90 % rise of a haversine: t = (T/pi) asin(sqrt(level)) */
 	{
 		double t10 = T / M_PI * asin(sqrt(0.1)), t90 = T / M_PI * asin(sqrt(0.9));

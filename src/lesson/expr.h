@@ -270,6 +270,32 @@ typedef struct tl_expr_pulse {
 /* |A(f)| / delta-V of a sampled pulse (trapezoidal Fourier integral), f in Hz. */
 double tl_expr_pulse_spectrum(const tl_expr_pulse *pu, double f);
 
+/*
+ * The shock response of a one-degree-of-freedom system (natural frequency
+ * f > 0 Hz, damping ratio 0 <= zeta < 1) on a base whose acceleration is
+ * a[i] at t = i dt, i = 0..n-1, linear between samples and 0 after the
+ * last, from rest: z'' + 2 zeta w z' + w^2 z = -a(t), z the mass's
+ * displacement relative to the base, its absolute acceleration
+ * -(2 zeta w z' + w^2 z).
+ */
+typedef struct tl_expr_shock {
+	double primary;    /* largest |absolute acceleration| while the pulse lasts, m/s^2 */
+	double residual;   /* largest |absolute acceleration| after it, m/s^2 */
+	double travel;     /* largest -z over the whole response (the mass behind the base: the
+			      support compressed), m */
+} tl_expr_shock;
+
+/*
+ * Exact for the piecewise-linear base acceleration (the ramp-invariant
+ * recursion of the shock-response-spectrum literature, Smallwood 1981),
+ * sampled at steps of w dt <= 0.005 for the peaks; after the pulse the
+ * free response decays by exp(-zeta w Td) per damped period Td, so its
+ * largest value lies within one period of the end (exact amplitude for
+ * zeta = 0).  Fails (TL_ERR_RANGE) for f or zeta out of range.
+ */
+tl_status tl_expr_shock_response(const double *a, int n, double dt, double f, double zeta,
+				 tl_expr_shock *out, tl_error *err);
+
 /* Samples of a lesson pulse (tl_expr_pulse): enough for its spectrum to 1e-4 below 50 Hz. */
 #define TL_EXPR_PULSE_SAMPLES 4001
 

@@ -259,6 +259,17 @@ const tl_expr_function tl_expr_functions[] = {
 	  .eval = expr_fn_pulse_spectrum,
 	  .help = "|integral of a(t) exp(-2 pi i f t) dt| / delta-V: the pulse's content at "
 		  "frequency f (Hz), 1 at f = 0" },
+	{ .name = "shock_primary", .nargs = 2, .arg = { NUM, NUM }, .args = "f, zeta", .unit = "m/s^2",
+	  .eval = expr_fn_shock_primary,
+	  .help = "largest absolute acceleration, while the pulse lasts, of a one-degree-of-freedom "
+		  "system (f Hz, damping ratio zeta) on the sled: the primary shock spectrum" },
+	{ .name = "shock_residual", .nargs = 2, .arg = { NUM, NUM }, .args = "f, zeta", .unit = "m/s^2",
+	  .eval = expr_fn_shock_residual,
+	  .help = "the same after the pulse: the residual shock spectrum" },
+	{ .name = "shock_travel", .nargs = 2, .arg = { NUM, NUM }, .args = "f, zeta", .unit = "m",
+	  .eval = expr_fn_shock_travel,
+	  .help = "largest travel of that system into its support (the mass behind the sled), "
+		  "during the pulse or after it" },
 	{ .name = "start", .nargs = 1, .arg = { TL_ARG_LAZY }, .args = "EXPR", .unit = "",
 	  .eval = expr_fn_start,
 	  .help = "value of an expression in the state the current task started from" },

@@ -311,6 +311,109 @@ expr_fn_pulse_spectrum(const tl_expr_call *k, double *out, tl_error *err)
 	return TL_OK;
 }
 
+/* One step h of z'' + 2 zeta w z' + w^2 z = -(a0 + s t): exact for the ramp. */
+static void
+shock_step(double w, double zeta, double h, double a0, double s, double *z, double *v)
+{
+	double wd = w * sqrt(1 - zeta * zeta), e = exp(-zeta * w * h);
+	double c = cos(wd * h), sn = sin(wd * h);
+	/* particular solution A + B t of the ramp, the rest free vibration */
+	double B = -s / (w * w), A = (-a0 - 2 * zeta * w * B) / (w * w);
+	double u = *z - A, du = *v - B;
+	double u1 = e * ((c + zeta * w / wd * sn) * u + sn / wd * du);
+	double du1 = e * (-w * w / wd * sn * u + (c - zeta * w / wd * sn) * du);
+
+	*z = u1 + A + B * h;
+	*v = du1 + B;
+}
+
+tl_status
+tl_expr_shock_response(const double *a, int n, double dt, double f, double zeta,
+		       tl_expr_shock *out, tl_error *err)
+{
+	double w = 2 * M_PI * f, z = 0, v = 0, wd, h;
+	int m, steps;
+
+	if (!(f > 0) || !isfinite(f))
+		return tl_error_set(err, TL_ERR_RANGE, "the frequency must be above 0 Hz (is %g)", f);
+	if (!(zeta >= 0 && zeta < 1))
+		return tl_error_set(err, TL_ERR_RANGE,
+				    "the damping ratio must be from 0 to below 1 (is %g)", zeta);
+	if (n < 2 || !(dt > 0))
+		return tl_error_set(err, TL_ERR_INVALID, "the pulse has no samples");
+	/* substeps of w h <= 0.005: a peak between two of them is missed by
+	   at most about (w h)^2 / 8, some 3e-6 of it */
+	m = (int)ceil(w * dt / 0.005);
+	if (m < 1)
+		m = 1;
+	h = dt / m;
+	out->primary = 0;
+	out->travel = 0;
+	for (int i = 0; i + 1 < n; i++) {
+		double s = (a[i + 1] - a[i]) / dt;
+		for (int j = 0; j < m; j++) {
+			shock_step(w, zeta, h, a[i] + s * j * h, s, &z, &v);
+			out->primary = fmax(out->primary, fabs(2 * zeta * w * v + w * w * z));
+			out->travel = fmax(out->travel, -z);
+		}
+	}
+	/* after the pulse: free vibration from (z, v) */
+	if (zeta == 0) {
+		double amp = sqrt(z * z + (v / w) * (v / w));
+		out->residual = w * w * amp;
+		out->travel = fmax(out->travel, amp);
+		return TL_OK;
+	}
+	wd = w * sqrt(1 - zeta * zeta);
+	steps = 4000;
+	h = 2 * M_PI / wd / steps;
+	/* the absolute acceleration is continuous at the end (z, z' are), and
+	   the sup after it may be that end value itself */
+	out->residual = fabs(2 * zeta * w * v + w * w * z);
+	for (int j = 0; j < steps; j++) {
+		shock_step(w, zeta, h, 0, 0, &z, &v);
+		out->residual = fmax(out->residual, fabs(2 * zeta * w * v + w * w * z));
+		out->travel = fmax(out->travel, -z);
+	}
+	return TL_OK;
+}
+
+/* shock_primary, shock_residual, shock_travel: which = 0, 1, 2. */
+static tl_status
+shock_fn(const tl_expr_call *k, int which, double *out, tl_error *err)
+{
+	const tl_expr_pulse *pu = pulse_of(k, err);
+	tl_expr_shock r;
+	tl_error e2;
+	tl_status st;
+
+	if (pu == NULL)
+		return TL_ERR_INVALID;
+	st = tl_expr_shock_response(pu->a, pu->n, pu->dt, k->x[0], k->x[1], &r, &e2);
+	if (st != TL_OK)
+		return tl_error_set(err, st, "%s(%g, %g): %s", k->f->name, k->x[0], k->x[1], e2.text);
+	*out = which == 0 ? r.primary : which == 1 ? r.residual : r.travel;
+	return TL_OK;
+}
+
+tl_status
+expr_fn_shock_primary(const tl_expr_call *k, double *out, tl_error *err)
+{
+	return shock_fn(k, 0, out, err);
+}
+
+tl_status
+expr_fn_shock_residual(const tl_expr_call *k, double *out, tl_error *err)
+{
+	return shock_fn(k, 1, out, err);
+}
+
+tl_status
+expr_fn_shock_travel(const tl_expr_call *k, double *out, tl_error *err)
+{
+	return shock_fn(k, 2, out, err);
+}
+
 /* ------------------------------------------------------------------ */
 /* The rear impact and the paper                                       */
 /* ------------------------------------------------------------------ */
