@@ -203,7 +203,8 @@ dist_lessons_DATA = \
 	lessons/07-pulse-and-seat.txt \
 	lessons/08-flexible-rigid.txt \
 	lessons/09-nic-seat-study.txt \
-	lessons/10-gravity-stiffness.txt
+	lessons/10-gravity-stiffness.txt \
+	lessons/12-shock-spectra.txt
 lessonmodelsdir = $(pkgdatadir)/lessons/models
 dist_lessonmodels_DATA = \
 	lessons/models/head-on-t1.ini \
