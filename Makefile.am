@@ -204,13 +204,15 @@ dist_lessons_DATA = \
 	lessons/08-flexible-rigid.txt \
 	lessons/09-nic-seat-study.txt \
 	lessons/10-gravity-stiffness.txt \
+	lessons/11-identifiability.txt \
 	lessons/12-shock-spectra.txt
 lessonmodelsdir = $(pkgdatadir)/lessons/models
 dist_lessonmodels_DATA = \
 	lessons/models/head-on-t1.ini \
 	lessons/models/two-link-trunk.ini \
 	lessons/models/two-link-seated.ini \
-	lessons/models/trunk-on-backrest.ini
+	lessons/models/trunk-on-backrest.ini \
+	lessons/models/seated-torso-fitted.ini
 
 ## ---------------------------------------------------------------
 ## Manual pages (from man/*.in, version and paths filled in)
