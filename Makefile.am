@@ -211,8 +211,7 @@ dist_lessonmodels_DATA = \
 	lessons/models/head-on-t1.ini \
 	lessons/models/two-link-trunk.ini \
 	lessons/models/two-link-seated.ini \
-	lessons/models/trunk-on-backrest.ini \
-	lessons/models/seated-torso-fitted.ini
+	lessons/models/trunk-on-backrest.ini
 
 ## ---------------------------------------------------------------
 ## Manual pages (from man/*.in, version and paths filled in)
