@@ -116,6 +116,9 @@ src_libtorsotui_a_SOURCES = \
 	src/tui/figjob.c src/tui/figjob.h \
 	src/tui/ident.c src/tui/ident.h \
 	src/tui/rear.c src/tui/rear.h \
+	src/tui/sweep.c src/tui/sweep.h \
+	src/tui/actions_sweep.c \
+	src/tui/view_sweep.c \
 	src/tui/results.c src/tui/results.h \
 	src/tui/layout.c src/tui/layout.h \
 	src/tui/view.c src/tui/view.h \

@@ -138,6 +138,12 @@ input_start(tui_app *app, tui_input_purpose purpose, const char *prompt, const c
 	in->error[0] = '\0';
 }
 
+void
+tui_input_start(tui_app *app, tui_input_purpose purpose, const char *prompt, const char *text)
+{
+	input_start(app, purpose, prompt, text);
+}
+
 unsigned
 tui_act_lock(tui_app *app, int key)
 {
@@ -667,6 +673,8 @@ tui_act_in_accept(tui_app *app, int key)
 			return TUI_REDRAW;
 		}
 		return seat_save_to(app, text, 0);
+	case TUI_IN_SWEEP_CSV:
+		return tui_sweep_accept_csv(app, text);
 	}
 	in->active = 0;
 	return TUI_REDRAW;
@@ -809,6 +817,8 @@ asked(tui_app *app, tui_ask_purpose purpose, const char *arg)
 		return save_to(app, arg, 1);
 	case TUI_ASK_OVERWRITE_SEAT:
 		return seat_save_to(app, arg, 1);
+	case TUI_ASK_OVERWRITE_SWEEP:
+		return tui_sweep_save_csv(app, arg, 1);
 	case TUI_ASK_OPEN:
 		return open_model(app, arg);
 	case TUI_ASK_LESSON: {

@@ -50,6 +50,24 @@ unsigned tui_act_impact_rerun(tui_app *app, int key);
 unsigned tui_act_impact_gnuplot(tui_app *app, int key);
 unsigned tui_act_impact_back(tui_app *app, int key);
 
+/* the sweep screen (actions_sweep.c) */
+unsigned tui_act_sweep(tui_app *app, int key);        /* w on the main or the seat screen */
+unsigned tui_act_sweep_stop(tui_app *app, int key);
+unsigned tui_act_sweep_again(tui_app *app, int key);
+unsigned tui_act_sweep_points(tui_app *app, int key);
+unsigned tui_act_sweep_page(tui_app *app, int key);
+unsigned tui_act_sweep_modal(tui_app *app, int key);
+unsigned tui_act_sweep_csv(tui_app *app, int key);
+unsigned tui_act_sweep_gnuplot(tui_app *app, int key);
+unsigned tui_act_sweep_back(tui_app *app, int key);
+/* The typed file name of TUI_IN_SWEEP_CSV; writing it (overwrite: replace a file). */
+unsigned tui_sweep_accept_csv(tui_app *app, const char *text);
+unsigned tui_sweep_save_csv(tui_app *app, const char *path, int overwrite);
+
+/* Start typing a line for purpose (prompt; text: what the line holds first). */
+void tui_input_start(tui_app *app, tui_input_purpose purpose, const char *prompt,
+		     const char *text);
+
 /* files and leaving */
 unsigned tui_act_open(tui_app *app, int key);
 unsigned tui_act_save(tui_app *app, int key);

@@ -51,6 +51,8 @@ tui_app_free(tui_app *app)
 	tui_course_done(app);
 	tui_ident_done(&app->ident);
 	tui_rear_done(&app->rear);
+	tui_sweep_free(&app->sweep);
+	tl_figure_free(app->sweep_fig);
 	tui_plots_free(app->plots);
 	free(app);
 }
@@ -140,6 +142,7 @@ tui_app_context(const tui_app *app)
 			return TUI_CTX_ASK | TUI_CTX_ASK_NO | TUI_CTX_ASK_SAVE;
 		case TUI_ASK_OVERWRITE:
 		case TUI_ASK_OVERWRITE_SEAT:
+		case TUI_ASK_OVERWRITE_SWEEP:
 			break;
 		}
 		return TUI_CTX_ASK | TUI_CTX_ASK_NO;
@@ -149,6 +152,7 @@ tui_app_context(const tui_app *app)
 	switch (app->screen) {
 	case TUI_SCREEN_HELP: return TUI_CTX_HELP;
 	case TUI_SCREEN_IMPACT: return TUI_CTX_IMPACT;
+	case TUI_SCREEN_SWEEP: return TUI_CTX_SWEEP;
 	case TUI_SCREEN_IDENT: return TUI_CTX_IDENT;
 	case TUI_SCREEN_LESSONS: return TUI_CTX_MENU;
 	case TUI_SCREEN_SEAT:

@@ -24,6 +24,7 @@
 #include "keys.h"
 #include "layout.h"
 #include "results.h"
+#include "sweep.h"
 #include "term.h"
 
 typedef enum tui_screen_id {
@@ -32,7 +33,8 @@ typedef enum tui_screen_id {
 	TUI_SCREEN_IMPACT,
 	TUI_SCREEN_IDENT,
 	TUI_SCREEN_LESSONS,   /* the lessons menu */
-	TUI_SCREEN_SEAT       /* the working seat's parameters */
+	TUI_SCREEN_SEAT,      /* the working seat's parameters */
+	TUI_SCREEN_SWEEP      /* a sweep of the selected value (sweep.h) */
 } tui_screen_id;
 
 /* What a line being typed is for. */
@@ -41,7 +43,8 @@ typedef enum tui_input_purpose {
 	TUI_IN_OPEN,     /* a model to open */
 	TUI_IN_SAVE,     /* where to save */
 	TUI_IN_SEAT,     /* an exact value for the selected seat parameter */
-	TUI_IN_SAVE_SEAT /* where to save the seat */
+	TUI_IN_SAVE_SEAT, /* where to save the seat */
+	TUI_IN_SWEEP_CSV  /* where to write the sweep's points */
 } tui_input_purpose;
 
 #define TUI_INPUT_MAX TL_PATH_MAX
@@ -63,7 +66,8 @@ typedef enum tui_ask_purpose {
 	TUI_ASK_RECOVER,     /* load the recovery file found at start? */
 	TUI_ASK_LESSON,      /* open a lesson, dropping unsaved edits? (arg: its path) */
 	TUI_ASK_LEAVE,       /* leave the lesson, dropping its edits? */
-	TUI_ASK_OVERWRITE_SEAT   /* replace an existing file with the seat? (arg: the path) */
+	TUI_ASK_OVERWRITE_SEAT,  /* replace an existing file with the seat? (arg: the path) */
+	TUI_ASK_OVERWRITE_SWEEP  /* replace an existing file with the sweep's CSV? (arg) */
 } tui_ask_purpose;
 
 typedef struct tui_ask {
@@ -141,6 +145,18 @@ typedef struct tui_app {
 	tui_screen_id seat_from;     /* where the seat screen returns */
 
 	tui_course course;           /* the lessons menu and the lesson open (course.h) */
+
+	/*
+	 * The sweep screen (w): the sweep (sweep.h), its page, the modes or
+	 * the impact, the points of the next sweep, where it returns, and its
+	 * figure, rebuilt when a point more is done or the page changes.
+	 */
+	tui_sweep sweep;
+	tui_screen_id sweep_from;
+	int sweep_page, sweep_modal, sweep_points;
+	struct tl_figure *sweep_fig;
+	int sweep_fig_done, sweep_fig_page, sweep_fig_modal;   /* what sweep_fig shows */
+	char sweep_fig_title[128];
 
 	double recompute_s, draw_s;  /* duration of the last recompute and draw */
 } tui_app;

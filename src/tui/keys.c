@@ -19,7 +19,8 @@
 #define LESSON TUI_CTX_LESSON
 #define MENU TUI_CTX_MENU
 #define SEAT TUI_CTX_SEAT
-#define SCREENS (TUI_CTX_MAIN | TUI_CTX_HELP | TUI_CTX_IMPACT | TUI_CTX_IDENT | MENU | SEAT)
+#define SWEEP TUI_CTX_SWEEP
+#define SCREENS (TUI_CTX_MAIN | TUI_CTX_HELP | TUI_CTX_IMPACT | TUI_CTX_IDENT | MENU | SEAT | SWEEP)
 
 const tui_key tui_keys[] = {
 	/* main screen: moving */
@@ -78,6 +79,12 @@ const tui_key tui_keys[] = {
 	  "Rear impact: run the model as it is, flexible and rigid torso, in the seat under the "
 	  "16 km/h pulse (as torsolab compare), and show T1's acceleration and the metrics.",
 	  "r", "impact", 2, MAIN | SEAT, 0, tui_act_impact },
+	{ { 'w' }, "w",
+	  "Sweep the selected value (a joint's k or c, a mass; on the seat screen a seat value) "
+	  "across its range (the ranges file's, else +-50 %): the rear impact at each point in "
+	  "the background, each metric against the value (as torsolab sweep); a model value's "
+	  "modes too.",
+	  "w", "sweep", 3, MAIN | SEAT, 0, tui_act_sweep },
 	{ { 'S' }, "S",
 	  "The seat: its parameters (the seat the rear impact runs in; in a lesson with a seat, "
 	  "the lesson's), to edit like the model's.",
@@ -186,6 +193,31 @@ const tui_key tui_keys[] = {
 	  "G", "gnuplot", 1, TUI_CTX_IMPACT, 0, tui_act_impact_gnuplot },
 	{ { 27, 'q' }, "Esc, q", "Back to the main screen (the results are kept).", "Esc", "back",
 	  1, TUI_CTX_IMPACT, 0, tui_act_impact_back },
+	/* sweep screen */
+	{ { 'c' }, "c", "Stop the sweep (the points done stay on the plot).", "c", "stop", 1, SWEEP,
+	  0, tui_act_sweep_stop },
+	{ { 'w', 'r' }, "w, r", "Sweep again (the model as it is now).", "w", "again", 2, SWEEP, 0,
+	  tui_act_sweep_again },
+	{ { '+', '=', '-' }, "+, =, -",
+	  "Twice or half as many points, and sweep again (3 to 321; the first sweep has 11).",
+	  "+-", "points", 2, SWEEP, 0, tui_act_sweep_points },
+	{ { '\t', 'n', KEY_BTAB, 'N' }, "Tab, n, Shift-Tab, N",
+	  "The next or the previous page of metrics (the paper's quantities first, then every "
+	  "metric of torsolab sweep).",
+	  "Tab", "page", 1, SWEEP, 0, tui_act_sweep_page },
+	{ { 'm' }, "m",
+	  "A model value: its modes (natural frequency and damping ratio of each mode against "
+	  "the value, exact at 101 points) or the impact again.",
+	  "m", "modes", 2, SWEEP, 0, tui_act_sweep_modal },
+	{ { 'E' }, "E",
+	  "Write the points to a CSV file (the columns and rows of torsolab sweep --torso both; "
+	  "asks where).",
+	  "E", "CSV", 3, SWEEP, 0, tui_act_sweep_csv },
+	{ { 'G' }, "G",
+	  "Send the page shown to gnuplot: a window when there is a display, else a PNG file.",
+	  NULL, NULL, 0, SWEEP, 0, tui_act_sweep_gnuplot },
+	{ { 27, 'q' }, "Esc, q", "Back to the screen the sweep was started from (stops a sweep "
+	  "running).", "Esc", "back", 1, SWEEP, 0, tui_act_sweep_back },
 	/* identification screen */
 	{ { 'y', '\r', '\n', KEY_ENTER }, "y, Enter",
 	  "Accept the fitted stiffness and damping (one edit: u undoes it).", "y", "accept", 1,
@@ -247,6 +279,7 @@ tui_ctx_title(unsigned ctx)
 	case TUI_CTX_LESSON: return "In a lesson (main and seat screens)";
 	case TUI_CTX_MENU: return "Lessons menu";
 	case TUI_CTX_SEAT: return "Seat screen";
+	case TUI_CTX_SWEEP: return "Sweep screen";
 	case TUI_CTX_QUESTIONS: return "Answering a question";
 	default: return "Everywhere";
 	}
@@ -254,7 +287,8 @@ tui_ctx_title(unsigned ctx)
 
 /* Contexts in the order the listings use. */
 static const unsigned listing_ctx[] = { TUI_CTX_MAIN,  TUI_CTX_LESSON, TUI_CTX_MENU,
-					TUI_CTX_SEAT,  TUI_CTX_IMPACT, TUI_CTX_IDENT,
+					TUI_CTX_SEAT,  TUI_CTX_IMPACT, TUI_CTX_SWEEP,
+					TUI_CTX_IDENT,
 					TUI_CTX_INPUT, TUI_CTX_QUESTIONS, TUI_CTX_HELP };
 
 /* troff-escape s: backslash, leading dot or quote, hyphens as \- */

@@ -43,7 +43,8 @@ enum {
 	TUI_CTX_ASK_NO = 1u << 9,      /* every question but the recovery one: n, Esc: no */
 	TUI_CTX_ASK_SAVE = 1u << 10,   /* a question that offers to save first (quit, open, leave) */
 	TUI_CTX_ASK_RECOVER = 1u << 11, /* the recovery question: n deletes, Esc puts it off */
-	TUI_CTX_ALL = 0xfffu
+	TUI_CTX_SWEEP = 1u << 12,   /* the sweep screen */
+	TUI_CTX_ALL = 0x1fffu
 };
 
 /* Every question's keys, for the listings ("Answering a question"). */

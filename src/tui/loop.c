@@ -77,6 +77,9 @@ draw_screen(tui_app *app)
 	case TUI_SCREEN_SEAT:
 		tui_view_seat(app);
 		break;
+	case TUI_SCREEN_SWEEP:
+		tui_view_sweep(app);
+		break;
 	case TUI_SCREEN_MAIN:
 	default:
 		tui_view_params(app);
@@ -234,13 +237,17 @@ tui_loop_run(tui_app *app)
 			app->pending |= tui_ident_step(app);
 		if (app->rear.running)
 			app->pending |= tui_rear_step(app);
+		if (app->sweep.state == TUI_SWEEP_RUNNING) {
+			tui_sweep_step(&app->sweep, TUI_SWEEP_SLICE, tui_now);
+			app->pending |= TUI_REDRAW;   /* the progress moves */
+		}
 		tui_loop_turn(app);
 		if (app->quit)
 			return 0;
 		if (wait < 0 || wait > TUI_MAX_WAIT_MS)
 			wait = TUI_MAX_WAIT_MS;
 		if (app->ident.phase == TUI_IDENT_RUNNING || app->rear.running ||
-		    tui_course_due(app))
+		    app->sweep.state == TUI_SWEEP_RUNNING || tui_course_due(app))
 			wait = 0;   /* look at the keys, then go on computing */
 		timeout(wait);
 		errno = 0;

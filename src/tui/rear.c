@@ -104,6 +104,14 @@ tui_rear_begin(tui_app *app)
 	return 0;
 }
 
+int
+tui_rear_inputs(tui_app *app, tl_error *err)
+{
+	if (load_inputs(&app->rear, err) != TL_OK || tui_rear_seat(app, err) != 0)
+		return -1;
+	return 0;
+}
+
 static double
 pulse_accel(const void *ctx, double t)
 {

@@ -94,6 +94,12 @@ const tl_pulse *tui_rear_pulse(const struct tui_app *app);
  */
 int tui_rear_seat(struct tui_app *app, tl_error *err);
 
+/*
+ * The working seat and the default pulse read (as tui_rear_begin reads
+ * them), for a run outside this screen (the sweep, sweep.h); -1 with err.
+ */
+int tui_rear_inputs(struct tui_app *app, tl_error *err);
+
 /* Release everything. */
 void tui_rear_done(tui_rear *r);
 

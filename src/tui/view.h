@@ -74,6 +74,7 @@ void tui_view_lessons(tui_app *app);       /* the lessons menu */
 void tui_view_lesson_task(tui_app *app);   /* a lesson's task panel */
 void tui_view_lesson_text(tui_app *app);   /* a lesson's text panel */
 void tui_view_seat(tui_app *app);          /* the seat screen */
+void tui_view_sweep(tui_app *app);         /* the sweep screen (view_sweep.c) */
 
 /* Draw a figure (figure.h) into r through the text canvas. */
 struct tl_figure;
