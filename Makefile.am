@@ -344,10 +344,10 @@ EXTRA_DIST += tests/identify.sh
 check_PROGRAMS += tests/test_tui
 tests_test_tui_SOURCES = tests/test_tui.c tests/check.h
 tests_test_tui_LDADD = $(TUI_LIBS)
-TESTS += tests/tui_keys.sh tests/tui.sh tests/tui_golden.sh tests/tui_lesson.sh tests/tui_robust.sh tests/tui_save.sh tests/tui_tasks.sh tests/tui_text.sh
+TESTS += tests/tui_keys.sh tests/tui.sh tests/tui_golden.sh tests/tui_lesson.sh tests/tui_robust.sh tests/tui_save.sh tests/tui_tasks.sh tests/tui_text.sh tests/tui_sweep.sh
 AM_TESTS_ENVIRONMENT += TORSOLAB_TMUX='$(TMUX)'; export TORSOLAB_TMUX;
 EXTRA_DIST += tests/tui_keys.sh tests/tui.sh tests/tui_golden.sh tests/tui_lesson.sh tests/tmux.sh \
-	tests/tui_robust.sh tests/tui_save.sh tests/tui_tasks.sh tests/tui_text.sh \
+	tests/tui_robust.sh tests/tui_save.sh tests/tui_tasks.sh tests/tui_text.sh tests/tui_sweep.sh \
 	tests/data/tui-model.ini tests/data/tui-ident.ini tests/golden/start-80x24.txt tests/golden/lesson1-80x24.txt
 ## plots: text plots, scripts, gnuplot output (skipped without gnuplot), figures
 check_PROGRAMS += \

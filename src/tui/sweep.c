@@ -355,8 +355,15 @@ tui_sweep_pages(void)
 static int
 panel_x(tl_panel *pn, const tui_sweep *sw, tl_error *err)
 {
+	double lo = sw->range.low, hi = sw->range.high;
+
+	/* the value now may lie outside the documented range: keep its line in view */
+	if (sw->current < lo)
+		lo = sw->current - 0.02 * (hi - sw->current);
+	if (sw->current > hi)
+		hi = sw->current + 0.02 * (sw->current - lo);
 	tl_axis_set(&pn->x, sw->label, sw->unit);
-	tl_axis_range(&pn->x, sw->range.low, sw->range.high);
+	tl_axis_range(&pn->x, lo, hi);
 	pn->legend = 0;   /* the screen's header says which line is which */
 	return tl_panel_add_marker(pn, 1, sw->current, "now", err) ? 0 : -1;
 }
