@@ -6,7 +6,10 @@
  * results after a failed recompute, and the recovery file round trip; the
  * lesson layouts, the seat's edits and their undo, and a lesson driven as
  * the keys drive it (check, hint, solution against the closed form, the
- * change rule, the recovery file that brings the student back).
+ * change rule, the recovery file that brings the student back); the sweep
+ * (sweep.h): its range, its points against one-shot runs of the same
+ * values, a stop, and the modal sweep of a one-joint chain against the
+ * closed forms of one degree of freedom.
  */
 #include "config.h"
 #include "check.h"
@@ -23,6 +26,9 @@
 #include "tui/keys.h"
 #include "tui/layout.h"
 #include "tui/results.h"
+#include "tui/sweep.h"
+#include "core/ranges.h"
+#include "core/study.h"
 
 #include <complex.h>
 #include <math.h>
@@ -663,6 +669,204 @@ test_course(const char *dir)
 	tui_app_free(back);
 }
 
+static tl_status
+sweep_address(const char *addr, tl_range *r)
+{
+	tl_error err;
+	tl_status st = tl_range_parse_address(addr, r, &err);
+
+	CHECK(st == TL_OK, "address %s: %s", addr, err.text);
+	return st;
+}
+
+/* The sweep's range: the ranges file's, else +- 50 % cut to the bounds; none for 0. */
+static void
+test_sweep_range(const tl_model *m0)
+{
+	static tl_ranges rg;
+	char path[TL_PATH_MAX], from[TL_PATH_MAX + 64];
+	const tl_param *fr = tl_params_find(tl_contact_params, tl_contact_nparams,
+					    "friction");
+	tl_range r;
+	tl_error err;
+
+	(void)m0;
+	if (tl_data_find("ranges", TL_DEFAULT_RANGES, NULL, path, sizeof path, &err) != TL_OK ||
+	    tl_ranges_read(path, &rg, &err) != TL_OK) {
+		CHECK(0, "the shipped ranges: %s", err.text);
+		return;
+	}
+	if (sweep_address("model:segment neck.stiffness", &r) != TL_OK)
+		return;
+	CHECK(tui_sweep_range(&r, 12.4, NULL, &rg, from, sizeof from, &err) == TL_OK, "%s",
+	      err.text);
+	CHECK(r.low == 9.11 && r.high == 16.85 && strstr(from, "k_T1"),
+	      "k(T1) swept over k_T1 of the ranges: %g to %g (%s)", r.low, r.high, from);
+	CHECK(tui_sweep_range(&r, 12, NULL, NULL, from, sizeof from, &err) == TL_OK &&
+		      r.low == 6 && r.high == 18,
+	      "without a range: 12 +- 50 %%: %g to %g", r.low, r.high);
+	/* a seat value whose +50 % passes its bound (friction <= 2) is cut there */
+	if (fr == NULL || sweep_address("seat:contact.friction", &r) != TL_OK) {
+		CHECK(fr != NULL, "the friction's table entry");
+		return;
+	}
+	CHECK(tui_sweep_range(&r, 1.6, fr, NULL, from, sizeof from, &err) == TL_OK &&
+		      r.low == 0.8 && r.high == fr->max,
+	      "friction 1.6 +- 50 %% cut at %g: %g to %g", fr->max, r.low, r.high);
+	CHECK(tui_sweep_range(&r, 0, fr, NULL, from, sizeof from, &err) != TL_OK,
+	      "a value of 0 without a range has nothing to sweep");
+}
+
+static double fake_now;
+static double fake_clock(void) { return fake_now += 1e-3; }
+
+static int
+read_inputs(tl_seat *seat, tl_pulse *p)
+{
+	char path[TL_PATH_MAX];
+	tl_error err;
+
+	tl_pulse_init(p);
+	if (tl_data_find("seats", TL_DEFAULT_SEAT, NULL, path, sizeof path, &err) != TL_OK ||
+	    tl_seat_read(path, seat, &err) != TL_OK ||
+	    tl_data_find("pulses", TL_DEFAULT_PULSE, NULL, path, sizeof path, &err) != TL_OK ||
+	    tl_pulse_read(path, p, &err) != TL_OK) {
+		CHECK(0, "the shipped seat and pulse: %s", err.text);
+		return -1;
+	}
+	return 0;
+}
+
+/*
+ * The stepped sweep's points are the one-shot runs of the same values
+ * (tl_study_impact, what `sweep` calls), to the last bit; a stop keeps the
+ * points done and frees the run.
+ */
+static void
+test_sweep_points(const tl_model *m0)
+{
+	static tl_seat seat, s1;
+	static tl_model m1;
+	static tui_sweep sw;
+	tl_pulse p;
+	tl_range r;
+	tl_error err;
+	int guard = 0;
+
+	if (read_inputs(&seat, &p) != 0 || sweep_address("seat:backrest.mass", &r) != TL_OK)
+		return;
+	r.low = 8;
+	r.high = 12;
+	if (tui_sweep_start(&sw, &r, "backrest mass", 3, m0, &seat, &p, 1, 0, &err) != TL_OK) {
+		CHECK(0, "sweep start: %s", err.text);
+		tl_pulse_done(&p);
+		return;
+	}
+	CHECK(!sw.have_modal, "no modal sweep of a seat value");
+	CHECK(sw.npoints == 3 && sw.pt[0].value == 8 && sw.pt[1].value == 10 && sw.pt[2].value == 12,
+	      "the grid 8, 10, 12: %g %g %g", sw.pt[0].value, sw.pt[1].value, sw.pt[2].value);
+	CHECK(sw.current == seat.back_mass, "the value now %g (seat %g kg)", sw.current,
+	      seat.back_mass);
+	while (sw.state == TUI_SWEEP_RUNNING && guard++ < 1000000)
+		tui_sweep_step(&sw, 0.05, fake_clock);
+	CHECK(sw.state == TUI_SWEEP_DONE && sw.done == 3, "the sweep ends: state %d, %d done",
+	      (int)sw.state, sw.done);
+	CHECK(tui_sweep_progress(&sw) == 1, "progress 1 at the end");
+	for (int i = 0; i < sw.done; i++) {
+		for (int t = 0; t < TUI_SWEEP_NTORSO; t++) {
+			tl_impact_opts o;
+			tl_impact_metrics want;
+			tl_impact_opts_default(&o);
+			o.torso = t ? TL_TORSO_RIGID : TL_TORSO_FLEXIBLE;
+			s1 = seat;
+			m1 = *m0;
+			if (tl_range_set_in(&r, &s1, &m1, NULL, sw.pt[i].value, &err) != TL_OK ||
+			    tl_seat_validate(&s1, &err) != TL_OK ||
+			    tl_study_impact(&m1, &s1, &p, &o, &want, &err) != TL_OK) {
+				CHECK(!sw.pt[i].ok, "point %d: the one-shot run fails (%s), the sweep's "
+				      "did not", i, err.text);
+				continue;
+			}
+			CHECK(sw.pt[i].ok, "point %d failed: %s", i, sw.pt[i].why);
+			for (size_t k = 0; k < tl_metric_ndefs; k++) {
+				double a = tl_metric_defs[k].get(&sw.pt[i].m[t]);
+				double b = tl_metric_defs[k].get(&want);
+				CHECK((isnan(a) && isnan(b)) || a == b,
+				      "point %d torso %d %s: sweep %.17g, one-shot run %.17g", i, t,
+				      tl_metric_defs[k].name, a, b);
+			}
+		}
+	}
+	/* a stop: the point running is dropped, those done stay */
+	if (tui_sweep_start(&sw, &r, "backrest mass", 5, m0, &seat, &p, 0, 0, &err) == TL_OK) {
+		tui_sweep_step(&sw, 0.003, fake_clock);
+		tui_sweep_cancel(&sw);
+		CHECK(sw.state == TUI_SWEEP_CANCELLED && sw.done < 5 && sw.w == NULL,
+		      "a stop: state %d, %d of 5 done", (int)sw.state, sw.done);
+		CHECK(tui_sweep_step(&sw, 1, fake_clock) == 0 && sw.state == TUI_SWEEP_CANCELLED,
+		      "nothing runs after a stop");
+	}
+	tui_sweep_free(&sw);
+	tui_sweep_free(&sw);   /* safe twice */
+	tl_pulse_done(&p);
+}
+
+/*
+ * The modal sweep of a chain with one free joint and no gravity: one
+ * degree of freedom, I theta'' + c theta' + k theta = 0, so at every grid
+ * value f_n^2 / k = 1 / (4 pi^2 I) is the same and the damping ratio is
+ * c / (2 sqrt(k I)) = pi c f_n / k.
+ */
+static void
+test_sweep_modal(const tl_model *m0)
+{
+	static tl_model m;
+	static tl_seat seat;
+	static tui_sweep sw;
+	tl_pulse p;
+	tl_range r;
+	tl_error err;
+	int free_joint = -1;
+	double ratio0 = NAN, c;
+
+	if (read_inputs(&seat, &p) != 0)
+		return;
+	m = *m0;
+	m.gravity = 0;
+	for (int i = 0; i < m.nseg; i++) {
+		m.seg[i].locked = strcmp(m.seg[i].name, "neck") != 0;
+		if (!m.seg[i].locked)
+			free_joint = i;
+	}
+	if (free_joint < 0 || sweep_address("model:segment neck.stiffness", &r) != TL_OK) {
+		CHECK(free_joint >= 0, "the default model has a neck segment");
+		tl_pulse_done(&p);
+		return;
+	}
+	c = m.seg[free_joint].c;
+	r.low = 5;
+	r.high = 50;
+	if (tui_sweep_start(&sw, &r, "k(T1)", 3, &m, &seat, &p, 1, 0, &err) != TL_OK) {
+		CHECK(0, "modal sweep start: %s", err.text);
+		tl_pulse_done(&p);
+		return;
+	}
+	CHECK(sw.have_modal && sw.nmodes == 1 && sw.nmodal == TUI_SWEEP_MODAL_POINTS,
+	      "one free joint: one mode at %d values (%d modes, %s)", sw.nmodal, sw.nmodes,
+	      sw.modal_error);
+	for (int i = 0; sw.have_modal && i < sw.nmodal; i++) {
+		double k = sw.modal_x[i], f = sw.fn[0][i];
+		double ratio = f * f / k;
+		if (i == 0)
+			ratio0 = ratio;
+		CHECK(k == r.low + i * (r.high - r.low) / (sw.nmodal - 1), "grid value %d: %g", i, k);
+		CHECK_REL("f_n^2 / k of one degree of freedom", ratio, ratio0, 1e-9);
+		CHECK_REL("damping ratio pi c f_n / k", sw.zeta[0][i], M_PI * c * f / k, 1e-9);
+	}
+	tui_sweep_free(&sw);
+	tl_pulse_done(&p);
+}
+
 int
 main(void)
 {
@@ -693,6 +897,9 @@ main(void)
 	test_layout_lesson();
 	test_seat(&m);
 	test_course(dir);
+	test_sweep_range(&m);
+	test_sweep_points(&m);
+	test_sweep_modal(&m);
 	{
 		char cmd[sizeof dir + 16];
 		snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
