@@ -31,7 +31,7 @@ keys Down Down Down Down
 keys w
 expect_screen "Sweep of k(T1) [N m/rad]: 9.11 to 16.85" "w sweeps k(T1) over its documented range"
 expect_screen "k_T1 of paper-seat.ini" "the range's origin is named"
-expect_screen "11 points, flexible and rigid torso, in" "the sweep of 11 points ends" 60
+expect_screen "11 points (flexible, rigid) in" "the sweep of 11 points ends" 60
 expect_screen "T1 peak, sled x" "the plot: the T1 peak panel"
 expect_screen "rigid vs flexible: T1 peak, slope" "the plot: the paper's per cents"
 expect_screen "C1-T1 displacement max, sled x" "the plot: the C1-T1 panel"
@@ -133,7 +133,7 @@ start_pane 80 24
 start_app
 expect_screen "jnt segment" "80x24: start"
 keys Down Down Down Down w
-expect_screen "11 points, flexible and rigid torso, in" "80x24: the sweep ends" 60
+expect_screen "11 points (flexible, rigid) in" "80x24: the sweep ends" 60
 expect_screen "T1 peak, sled x" "80x24: the T1 peak panel"
 expect_screen "NIC max" "80x24: the NIC panel"
 expect_screen "Tab page" "80x24: the status line"

@@ -391,6 +391,7 @@ series_of(const tui_sweep *sw, double (*get)(const tl_impact_metrics *), int t, 
 	return n;
 }
 
+/* color also picks the dash: the curves differ without colour too */
 static int
 add_series(tl_panel *pn, const char *label, const double *x, const double *y, int n, int color,
 	   tl_error *err)
@@ -404,6 +405,7 @@ add_series(tl_panel *pn, const char *label, const double *x, const double *y, in
 		return -1;
 	s->style = TL_STYLE_LINESPOINTS;
 	s->color = color;
+	s->dash = color % 2;
 	return 0;
 }
 
@@ -480,6 +482,7 @@ modal_figure(const tui_sweep *sw, const tl_targets *targets, tl_error *err)
 			if (s == NULL)
 				goto fail;
 			s->color = k % TL_FIG_NCOLORS;
+			s->dash = k % 4;
 		}
 		pn->legend = q == 0;
 		pn->legend_pos = TL_LEGEND_BELOW;

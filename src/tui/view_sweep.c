@@ -45,7 +45,7 @@ tui_view_sweep(tui_app *app)
 	const tl_figure *fig;
 	tui_rect plot = *body;
 	tl_error err;
-	int x;
+	int x, from_shown = 0;
 
 	if (sw->state == TUI_SWEEP_NONE)
 		return;
@@ -54,7 +54,11 @@ tui_view_sweep(tui_app *app)
 	tui_fmt_num(now, sizeof now, sw->current, 10);
 	x = tui_putf(body, 0, 1, head, "Sweep of %s%s%s%s: %s to %s, now %s", sw->label,
 		     sw->unit[0] ? " [" : "", sw->unit, sw->unit[0] ? "]" : "", lo, hi, now);
-	tui_putf(body, 0, 2 + x, dim, "(%s)", sw->range_from);
+	/* where the range comes from: beside the header, else after the state line, whole or not at all */
+	if (x + 4 + tui_cells(sw->range_from) <= body->w) {
+		tui_putf(body, 0, 2 + x, dim, "(%s)", sw->range_from);
+		from_shown = 1;
+	}
 	if (sw->state == TUI_SWEEP_RUNNING) {
 		char bar[TUI_BAR_SIZE];
 		tui_progress_bar(app, (int)(tui_sweep_progress(sw) * TUI_BAR_W), bar);
@@ -63,15 +67,18 @@ tui_view_sweep(tui_app *app)
 		x += tui_put(body, 1, 1 + x, tui_attr(TUI_R_GOOD), bar);
 		tui_put(body, 1, 2 + x, dim, "c: stop");
 	} else if (sw->state == TUI_SWEEP_CANCELLED) {
-		tui_putf(body, 1, 1, tui_attr(TUI_R_WARN), "stopped at %d of %d points (w: again)",
-			 sw->done, sw->npoints);
+		x = tui_putf(body, 1, 1, tui_attr(TUI_R_WARN), "stopped at %d of %d points (w: again)",
+			     sw->done, sw->npoints);
 	} else {
-		x = tui_putf(body, 1, 1, dim, "%d points, flexible and rigid torso, in %.1f s",
-			     sw->npoints, sw->elapsed);
+		x = tui_putf(body, 1, 1, dim, "%d points (flexible, rigid) in %.1f s", sw->npoints,
+			     sw->elapsed);
 		if (sw->nfailed)
-			tui_putf(body, 1, 2 + x, tui_attr(TUI_R_ERROR), "- %ld failed (E writes why)",
-				 sw->nfailed);
+			x += 1 + tui_putf(body, 1, 2 + x, tui_attr(TUI_R_ERROR), "- %ld failed (E: why)",
+					  sw->nfailed);
 	}
+	if (!from_shown && sw->state != TUI_SWEEP_RUNNING &&
+	    x + 5 + tui_cells(sw->range_from) <= body->w)
+		tui_putf(body, 1, 3 + x, dim, "(%s)", sw->range_from);
 	fig = figure(app, &err);
 	if (fig == NULL) {
 		tui_wrap(err.text, body->w - 2, body, 2, 1, tui_attr(TUI_R_ERROR));
