@@ -213,9 +213,16 @@ tui_act_sweep_csv(tui_app *app, int key)
 		tui_app_message(app, TUI_R_WARN, "no points yet to write");
 		return TUI_REDRAW;
 	}
+	/* "k(T1)" -> sweep-k_T1.csv: one _ for each run of other characters, none at the end */
 	n = snprintf(def, sizeof def, "sweep-");
-	for (const char *c = app->sweep.label; *c && n < (int)sizeof def - 5; c++)
-		def[n++] = isalnum((unsigned char)*c) ? *c : '_';
+	for (const char *c = app->sweep.label; *c && n < (int)sizeof def - 6; c++) {
+		if (isalnum((unsigned char)*c) || *c == '-')
+			def[n++] = *c;
+		else if (def[n - 1] != '_' && def[n - 1] != '-')
+			def[n++] = '_';
+	}
+	if (def[n - 1] == '_')
+		n--;
 	snprintf(def + n, sizeof def - n, ".csv");
 	tui_input_start(app, TUI_IN_SWEEP_CSV, "Write the points to:", def);
 	return TUI_REDRAW;

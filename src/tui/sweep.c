@@ -661,7 +661,9 @@ tui_sweep_write_csv(const tui_sweep *sw, const char *path, int overwrite, tl_err
 	fmt_exact(sw->current, lo, sizeof lo);
 	fprintf(fp, "%s\n", lo);
 	fprintf(fp, "# points: %d of %d%s\n", sw->done, sw->npoints,
-		sw->state == TUI_SWEEP_DONE ? "" : " (stopped before the end)");
+		sw->state == TUI_SWEEP_DONE	   ? ""
+		: sw->state == TUI_SWEEP_RUNNING ? " (written while the sweep ran)"
+						 : " (stopped before the end)");
 	fputs("run,", fp);
 	csv_string(fp, sw->range.name);
 	for (int t = 0; t < TUI_SWEEP_NTORSO; t++) {
