@@ -199,7 +199,8 @@ const tui_key tui_keys[] = {
 	{ { 'w', 'r' }, "w, r", "Sweep again (the model as it is now).", "w", "again", 2, SWEEP, 0,
 	  tui_act_sweep_again },
 	{ { '+', '=', '-' }, "+, =, -",
-	  "Twice or half as many points, and sweep again (3 to 321; the first sweep has 11).",
+	  "Twice or half as many intervals between the points, and sweep again (3 to 321 points; "
+	  "the first sweep has 11).",
 	  "+-", "points", 2, SWEEP, 0, tui_act_sweep_points },
 	{ { '\t', 'n', KEY_BTAB, 'N' }, "Tab, n, Shift-Tab, N",
 	  "The next or the previous page of metrics (the paper's quantities first, then every "
