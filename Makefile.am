@@ -528,4 +528,7 @@ figures: src/torsolab
 		$(SHELL) $(srcdir)/doc/figures/capture.sh $(srcdir)/doc/figures/application.txt
 	TORSOLAB='$(abs_top_builddir)/src/torsolab' TORSOLAB_DATADIR='$(abs_top_srcdir)/data' \
 		$(SHELL) $(srcdir)/doc/figures/capture.sh $(srcdir)/doc/figures/lesson.txt lesson 1
+	TORSOLAB='$(abs_top_builddir)/src/torsolab' TORSOLAB_DATADIR='$(abs_top_srcdir)/data' \
+		CAPTURE_KEYS='Down Down Down Down w' CAPTURE_WAIT='points (flexible, rigid) in' \
+		$(SHELL) $(srcdir)/doc/figures/capture.sh $(srcdir)/doc/figures/sweep.txt
 .PHONY: figures

@@ -2,6 +2,8 @@
 # capture.sh OUT [ARGS...] - the application's screen as text, for the README:
 # starts `torsolab ARGS` in a detached 100x32 tmux session, waits for the
 # status line, captures the pane into OUT and quits.  Run by `make figures`.
+# With CAPTURE_KEYS (tmux key names, blank-separated) those keys are sent
+# first, and with CAPTURE_WAIT the capture waits (up to 60 s) for that text.
 : "${TORSOLAB:?TORSOLAB must point to the torsolab binary}"
 out=$1
 shift
@@ -18,6 +20,18 @@ while [ $i -lt 50 ]; do
 	sleep 0.1
 	i=$((i + 1))
 done
+if [ -n "${CAPTURE_KEYS:-}" ]; then
+	# shellcheck disable=SC2086 # one key name a word
+	tmux -S "$sock" send-keys $CAPTURE_KEYS
+	i=0
+	while [ -n "${CAPTURE_WAIT:-}" ] && [ $i -lt 600 ]; do
+		tmux -S "$sock" capture-pane -p >"$home/screen" 2>/dev/null
+		grep -qF -- "$CAPTURE_WAIT" "$home/screen" && break
+		sleep 0.1
+		i=$((i + 1))
+	done
+fi
 sleep 0.3
 tmux -S "$sock" capture-pane -p >"$out"
+[ -n "${CAPTURE_KEYS:-}" ] && tmux -S "$sock" send-keys Escape
 tmux -S "$sock" send-keys q
