@@ -7,7 +7,8 @@
 # from this file); while a sweep runs the keys act (a page turns, the
 # progress line still there) and c stops it before its end; leaving the
 # screen stops it too (the program then uses no processor time); the
-# modes page; a seat value; SIGTERM during a sweep gives the terminal back.
+# modes page; a seat value; SIGTERM during a sweep gives the terminal back;
+# 80 x 24; a model whose runs all fail shows why.
 . "${top_srcdir:-.}/tests/lib.sh"
 . "${top_srcdir:-.}/tests/tmux.sh"
 
@@ -140,4 +141,14 @@ expect_screen "Tab page" "80x24: the status line"
 keys Escape q
 expect_screen "rc=0" "q quits"
 expect_usable_shell "after quitting"
+
+# a model without occupant data: every run fails, and the screen says why
+start_app -m "'$top_srcdir/tests/data/tui-model.ini'"
+expect_screen "jnt segment" "the frozen test model"
+keys w
+expect_screen "11 failed" "every point of a model without a pelvis fails"
+expect_screen "every run so far failed; the first: flexible:" "the reason in place of the plot"
+expect_screen "no [pelvis] section" "the reason is the run's own"
+keys Escape q
+expect_screen "rc=0" "q quits"
 finish

@@ -79,6 +79,13 @@ tui_view_sweep(tui_app *app)
 	if (!from_shown && sw->state != TUI_SWEEP_RUNNING &&
 	    x + 5 + tui_cells(sw->range_from) <= body->w)
 		tui_putf(body, 1, 3 + x, dim, "(%s)", sw->range_from);
+	if (!app->sweep_modal && sw->done > 0 && sw->nfailed == sw->done) {
+		/* nothing to plot: say why instead of empty panels */
+		char line[sizeof sw->pt[0].why + 64];
+		snprintf(line, sizeof line, "every run so far failed; the first: %s", sw->pt[0].why);
+		tui_wrap(line, body->w - 2, body, 3, 1, tui_attr(TUI_R_ERROR));
+		return;
+	}
 	fig = figure(app, &err);
 	if (fig == NULL) {
 		tui_wrap(err.text, body->w - 2, body, 2, 1, tui_attr(TUI_R_ERROR));
