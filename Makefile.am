@@ -506,7 +506,8 @@ installcheck-local:
 ## by hand (`make figures` after a change that moves them)
 ## ---------------------------------------------------------------
 FIGURES = doc/figures/modes.png doc/figures/frf.png doc/figures/impact.png \
-	doc/figures/impact-geometry.png doc/figures/application.txt doc/figures/lesson.txt
+	doc/figures/impact-geometry.png doc/figures/application.txt doc/figures/lesson.txt \
+	doc/figures/sweep.txt
 ## the calibration study's figures (doc/impact-comparison.md): from a 10^4-run
 ## study, scripts/abc-figures.sh, not remade by `make figures` (11 minutes here)
 STUDY_FIGURES = doc/figures/abc-sobol.png doc/figures/abc-accept.png
