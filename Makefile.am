@@ -116,6 +116,9 @@ src_libtorsotui_a_SOURCES = \
 	src/tui/figjob.c src/tui/figjob.h \
 	src/tui/ident.c src/tui/ident.h \
 	src/tui/rear.c src/tui/rear.h \
+	src/tui/sweep.c src/tui/sweep.h \
+	src/tui/actions_sweep.c \
+	src/tui/view_sweep.c \
 	src/tui/results.c src/tui/results.h \
 	src/tui/layout.c src/tui/layout.h \
 	src/tui/view.c src/tui/view.h \
@@ -344,10 +347,10 @@ EXTRA_DIST += tests/identify.sh
 check_PROGRAMS += tests/test_tui
 tests_test_tui_SOURCES = tests/test_tui.c tests/check.h
 tests_test_tui_LDADD = $(TUI_LIBS)
-TESTS += tests/tui_keys.sh tests/tui.sh tests/tui_golden.sh tests/tui_lesson.sh tests/tui_robust.sh tests/tui_save.sh tests/tui_tasks.sh tests/tui_text.sh
+TESTS += tests/tui_keys.sh tests/tui.sh tests/tui_golden.sh tests/tui_lesson.sh tests/tui_robust.sh tests/tui_save.sh tests/tui_tasks.sh tests/tui_text.sh tests/tui_sweep.sh
 AM_TESTS_ENVIRONMENT += TORSOLAB_TMUX='$(TMUX)'; export TORSOLAB_TMUX;
 EXTRA_DIST += tests/tui_keys.sh tests/tui.sh tests/tui_golden.sh tests/tui_lesson.sh tests/tmux.sh \
-	tests/tui_robust.sh tests/tui_save.sh tests/tui_tasks.sh tests/tui_text.sh \
+	tests/tui_robust.sh tests/tui_save.sh tests/tui_tasks.sh tests/tui_text.sh tests/tui_sweep.sh \
 	tests/data/tui-model.ini tests/data/tui-ident.ini tests/golden/start-80x24.txt tests/golden/lesson1-80x24.txt
 ## plots: text plots, scripts, gnuplot output (skipped without gnuplot), figures
 check_PROGRAMS += \
@@ -506,9 +509,10 @@ installcheck-local:
 ## by hand (`make figures` after a change that moves them)
 ## ---------------------------------------------------------------
 FIGURES = doc/figures/modes.png doc/figures/frf.png doc/figures/impact.png \
-	doc/figures/impact-estimate.png doc/figures/application.txt doc/figures/lesson.txt
+	doc/figures/impact-estimate.png doc/figures/application.txt doc/figures/lesson.txt \
+	doc/figures/sweep.txt
 ## the calibration study's figures (doc/impact-comparison.md): from a 10^4-run
-## study, scripts/abc-figures.sh, not remade by `make figures` (11 minutes here)
+## study, scripts/abc-figures.sh, not remade by `make figures` (11 to 19 minutes here)
 STUDY_FIGURES = doc/figures/abc-sobol.png doc/figures/abc-accept.png
 EXTRA_DIST += $(FIGURES) $(STUDY_FIGURES) doc/figures/capture.sh \
 	doc/design.md doc/sources.md doc/impact-comparison.md doc/studies.md \
@@ -528,4 +532,7 @@ figures: src/torsolab
 		$(SHELL) $(srcdir)/doc/figures/capture.sh $(srcdir)/doc/figures/application.txt
 	TORSOLAB='$(abs_top_builddir)/src/torsolab' TORSOLAB_DATADIR='$(abs_top_srcdir)/data' \
 		$(SHELL) $(srcdir)/doc/figures/capture.sh $(srcdir)/doc/figures/lesson.txt lesson 1
+	TORSOLAB='$(abs_top_builddir)/src/torsolab' TORSOLAB_DATADIR='$(abs_top_srcdir)/data' \
+		CAPTURE_KEYS='Down Down Down Down w' CAPTURE_WAIT='points (flexible, rigid) in' \
+		$(SHELL) $(srcdir)/doc/figures/capture.sh $(srcdir)/doc/figures/sweep.txt
 .PHONY: figures
