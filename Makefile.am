@@ -203,7 +203,8 @@ dist_lessons_DATA = \
 	lessons/07-pulse-and-seat.txt \
 	lessons/08-flexible-rigid.txt \
 	lessons/09-nic-seat-study.txt \
-	lessons/13-classical-damping.txt
+	lessons/13-classical-damping.txt \
+	lessons/14-sobol-sweep.txt
 lessonmodelsdir = $(pkgdatadir)/lessons/models
 dist_lessonmodels_DATA = \
 	lessons/models/head-on-t1.ini \

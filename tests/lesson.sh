@@ -94,6 +94,45 @@ run lesson 1 --eval 'with(f(1), 2, f(1))'
 expect_status 1 "with() of a quantity that is not a parameter"
 expect_stderr_line "P must be a parameter" "with()'s first argument is a parameter"
 
+# --- sobol_first/sobol_total against a closed form ---
+# Y = X1 X2, X1 = k_T1 uniform on [10, 30], X2 = c_T1 uniform on [1, 2],
+# independent: V1 = Var X1 (E X2)^2, V2 = (E X1)^2 Var X2, V12 = Var X1
+# Var X2 (the product's variance split, Sobol 1993), S_i = V_i/V, ST_i =
+# (V_i + V12)/V: 0.675, 0.3, 0.7, 0.325.  Saltelli's design of 4096 base
+# rows estimates them to about 3e-3 here; 0.01 is the tolerance.
+mkdir -p "$TMPD/sob/models"
+cp "$top_srcdir/lessons/models/head-on-t1.ini" "$TMPD/sob/models/"
+cat >"$TMPD/sob/sobol.txt" <<EOT
+@lesson Sobol closed form
+@model models/head-on-t1.ini
+@vary T1.stiffness from 10 to 30
+@vary T1.damping from 1 to 2
+@let y = T1.stiffness*T1.damping
+EOT
+for spec in "first T1.stiffness V1" "first T1.damping V2" "total T1.stiffness T1" "total T1.damping T2"; do
+	set -- $spec
+	run lesson "$TMPD/sob/sobol.txt" --eval "sobol_$1(y, $2, 4096)"
+	expect_status 0 "sobol_$1(y, $2, 4096)"
+	checks=$((checks + 1))
+	awk -v got="$(cat "$TMPD/out")" -v which="$3" 'BEGIN {
+		e1 = 20; v1 = 400 / 12; e2 = 1.5; v2 = 1 / 12
+		V1 = v1 * e2^2; V2 = e1^2 * v2; V12 = v1 * v2; V = V1 + V2 + V12
+		want = which == "V1" ? V1 / V : which == "V2" ? V2 / V : which == "T1" ? (V1 + V12) / V : (V2 + V12) / V
+		d = got - want; if (d < 0) d = -d
+		if (d > 0.01) { printf "%s: %s, closed form %.4f\n", which, got, want; exit 1 } }' \
+		>"$TMPD/sob/msg" || fail "sobol_$1(y, $2): $(cat "$TMPD/sob/msg")"
+done
+run lesson "$TMPD/sob/sobol.txt" --eval 'sobol_first(y, T1.mass, 64)'
+expect_status 1 "sobol_first of a value the lesson does not vary"
+expect_stderr_line "P is not one of the lesson's @vary values" "sobol_first names the rule"
+run lesson "$TMPD/sob/sobol.txt" --eval 'sobol_first(y, T1.stiffness, 1)'
+expect_status 1 "sobol_first with one base row"
+expect_stderr_line "N must be a whole number from 2 to 4096, not 1" "sobol_first's N"
+printf '@lesson Bad vary\n@model models/head-on-t1.ini\n@vary T1.stiffness 10 to 30\n' >"$TMPD/sob/bad.txt"
+run lesson "$TMPD/sob/bad.txt"
+expect_status 65 "@vary without from"
+expect_stderr_line "bad.txt:3: @vary PARAM from LOW to HIGH" "@vary's syntax error names file and line"
+
 # --- --check rejects lessons that do not work, one line per failure ---
 cat >"$TMPD/trivial.txt" <<EOT
 @lesson Broken on purpose

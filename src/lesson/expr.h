@@ -74,6 +74,10 @@
 #define TL_EXPR_FRF_CACHE 8
 /* FRF peaks kept per channel */
 #define TL_EXPR_MAX_PEAKS 16
+/* values a lesson may vary for sobol_first(...) and sobol_total(...) (@vary) */
+#define TL_EXPR_MAX_VARY 8
+/* base rows of a lesson's Saltelli design: n (k + 2) analyses per state */
+#define TL_EXPR_MAX_SOBOL_N 4096
 /* largest frequency grid a lesson may ask for */
 #define TL_EXPR_MAX_GRID 20000
 
@@ -163,6 +167,15 @@ typedef struct tl_expr_pool {
 	tl_expr_memo *memo;
 	/* the seat whose parameters (seat.SECTION.KEY) expressions may name, or NULL */
 	const tl_seat *seat;
+	/*
+	 * The values a lesson varies (@vary PARAM from LOW to HIGH), in order:
+	 * the parameter node (N_PARAM or N_SEATPARAM) and the nodes of LOW and
+	 * HIGH, evaluated where sobol_first(...) is.
+	 */
+	struct tl_expr_vary {
+		int param, low, high;
+	} vary[TL_EXPR_MAX_VARY];
+	int nvary;
 } tl_expr_pool;
 
 void tl_expr_pool_init(tl_expr_pool *p);
@@ -177,6 +190,16 @@ void tl_expr_pool_done(tl_expr_pool *p);
  */
 tl_status tl_expr_parse(tl_expr_pool *pool, const char *text, const tl_model *m,
 			const char *file, int line, int *root, const char **end, tl_error *err);
+
+/*
+ * Add a value the lesson varies for sobol_first(...) and sobol_total(...):
+ * text "PARAM from LOW to HIGH" (PARAM as @set names it, LOW and HIGH
+ * expressions evaluated where the indices are).  *end (if not NULL) points
+ * after it.  Errors "FILE:LINE: ..." (TL_ERR_SYNTAX, TL_ERR_INVALID for
+ * more than TL_EXPR_MAX_VARY values or one varied twice).
+ */
+tl_status tl_expr_add_vary(tl_expr_pool *pool, const char *text, const tl_model *m,
+			   const char *file, int line, const char **end, tl_error *err);
 
 /*
  * Define quantity `name` (a fresh identifier: not a built-in, not a function,
@@ -218,6 +241,19 @@ typedef struct tl_expr_state {
 	double *magbuf;                          /* TL_EXPR_FRF_CACHE * npts */
 	int nfrf;
 	tl_expr_frf frf[TL_EXPR_FRF_CACHE];
+	/*
+	 * The last Sobol indices computed on this state (sobol_first/_total):
+	 * for the expression node root (-1 - q for @let quantity q, however
+	 * often it is named) with n base rows, valid while gen, and
+	 * the start and initial states' generations, are those it was computed
+	 * on; one Saltelli design serves both indices of every varied value.
+	 */
+	struct {
+		int valid, root, n;
+		unsigned long gen, base_gen, origin_gen;
+		const void *pool;
+		double s1[TL_EXPR_MAX_VARY], st[TL_EXPR_MAX_VARY];
+	} sobol;
 	/* the rear impact of this state, run on demand (impact(...)) */
 	int imp_done;
 	tl_status imp_status;

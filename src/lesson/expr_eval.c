@@ -3,7 +3,8 @@
  * model, its analysis, FRFs and an impact run on demand), the evaluator of
  * the node tree, the memory of @let values, the dispatch of a call to its
  * row's evaluator, and the lazy functions that evaluate their argument on
- * another state (start, initial, rigid, flexible).
+ * another state (start, initial, rigid, flexible, with, and the Sobol
+ * indices over the lesson's @vary values).
  */
 #include "config.h"
 #include "expr_int.h"
@@ -13,6 +14,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "../core/study.h"
 
 /* ------------------------------------------------------------------ */
 /* States                                                              */
@@ -328,6 +331,179 @@ expr_fn_with(const tl_expr_call *k, double *out, tl_error *err)
 	c2.cur = a;
 	c2.alt = NULL;
 	return eval(&c2, k->nd->arg[2], out, err);
+}
+
+/*
+ * sobol_first(EXPR, P, N), sobol_total(EXPR, P, N): the first-order and
+ * total Sobol indices of EXPR with respect to P, one of the lesson's @vary
+ * values, all of them varied together, each uniformly over [LOW, HIGH]
+ * (LOW and HIGH evaluated here), the rest of the model as it is now.  The
+ * design and the estimators are the studies engine's (core/study.h), so
+ * the numbers are those `torsolab sweep --design saltelli -n N` then
+ * `sweep --analyse` give for the same values and ranges: Saltelli et al.
+ * 2010's A, B and A_B^i from a 2k-dimensional Sobol sequence (its first
+ * point skipped), N (k + 2) evaluations of EXPR, S_i = (1/N) sum yB (yAB_i
+ * - yA) / V (Saltelli 2010, Table 2 (b)) and ST_i = (1/2N) sum (yA -
+ * yAB_i)^2 / V (Jansen 1999), V the variance of the outputs of A and B.
+ * Deterministic: no random numbers (no bootstrap).  The indices of every
+ * value are kept on the state (tl_expr_state.sobol), so the two indices of
+ * k values cost one design when EXPR is one @let quantity.
+ */
+static int
+vary_index(const tl_expr_pool *pool, const tl_expr_node *pn)
+{
+	for (int i = 0; i < pool->nvary; i++) {
+		const tl_expr_node *v = &pool->node[pool->vary[i].param];
+
+		if (v->kind == pn->kind && v->seg == pn->seg && v->param == pn->param)
+			return i;
+	}
+	return -1;
+}
+
+static tl_status
+sobol_run(const tl_expr_call *k, int n, tl_error *err)
+{
+	const tl_expr_ctx *c = k->c;
+	const tl_expr_pool *pool = c->pool;
+	tl_expr_state *a = c->alt, *s = c->cur;
+	tl_expr_ctx c2 = *c;
+	int nv = pool->nvary, root = k->nd->arg[0];
+	/* a @let quantity is the same output wherever it is named: key it by
+	   the quantity, so sobol_first(y, ...) and sobol_total(y, ...) of
+	   every value share one design */
+	int key = pool->node[root].kind == N_LET ? -1 - pool->node[root].fn : root;
+	double lo[TL_EXPR_MAX_VARY], hi[TL_EXPR_MAX_VARY], *y = NULL, *yA, *yB, *yAB;
+	tl_sobol_index idx[TL_EXPR_MAX_VARY];
+	tl_study *d = NULL;
+	double var;
+	tl_status st;
+
+	if (s->sobol.valid && s->sobol.gen == s->gen && s->sobol.root == key &&
+	    s->sobol.n == n && s->sobol.pool == (const void *)pool &&
+	    s->sobol.base_gen == (c->base ? c->base->gen : 0) &&
+	    s->sobol.origin_gen == (c->origin ? c->origin->gen : 0))
+		return TL_OK;
+	if (a == NULL || a == s)
+		return tl_error_set(err, TL_ERR_INVALID, "%s(...) cannot go inside with(...), "
+				    "rigid(...) or flexible(...)", k->f->name);
+	for (int i = 0; i < nv; i++) {
+		if ((st = eval(c, pool->vary[i].low, &lo[i], err)) != TL_OK ||
+		    (st = eval(c, pool->vary[i].high, &hi[i], err)) != TL_OK)
+			return st;
+		if (!(lo[i] < hi[i]))
+			return tl_error_set(err, TL_ERR_INVALID, "%s: @vary value %d: LOW %g is not "
+					    "below HIGH %g", k->f->name, i + 1, lo[i], hi[i]);
+		if (pool->node[pool->vary[i].param].kind == N_SEATPARAM && !s->have_seat)
+			return tl_error_set(err, TL_ERR_INVALID, "%s: the lesson has no @seat",
+					    k->f->name);
+	}
+	d = malloc(sizeof *d);
+	y = malloc((size_t)n * (size_t)(nv + 2) * sizeof *y);
+	if (d == NULL || y == NULL) {
+		free(d);
+		free(y);
+		return tl_error_set(err, TL_ERR_NOMEM, "%s: out of memory", k->f->name);
+	}
+	tl_study_init(d, TL_DESIGN_SALTELLI);
+	d->n = n;
+	st = TL_OK;
+	for (int i = 0; i < nv && st == TL_OK; i++) {
+		tl_range r;
+
+		memset(&r, 0, sizeof r);
+		snprintf(r.name, sizeof r.name, "vary%d", i + 1);
+		st = tl_study_add(d, &r, lo[i], hi[i], 0, err);
+	}
+	if (st == TL_OK)
+		st = tl_study_build(d, err);
+	yA = y;
+	yB = y + n;
+	yAB = y + 2 * (size_t)n;
+	c2.cur = a;
+	c2.alt = NULL;
+	for (long r = 0; st == TL_OK && r < d->nruns; r++) {
+		const double *x = tl_study_point(d, r);
+		long j = r / (nv + 2);
+		int m = (int)(r % (nv + 2));
+		double *out = m == 0 ? &yA[j] : m == 1 ? &yB[j] : &yAB[j * nv + (m - 2)];
+
+		a->model = s->model;
+		a->have_seat = s->have_seat;
+		if (s->have_seat)
+			a->seat = s->seat;
+		for (int i = 0; i < nv; i++) {
+			const tl_expr_node *pn = &pool->node[pool->vary[i].param];
+
+			if (pn->kind == N_SEATPARAM)
+				tl_expr_seat_set(&a->seat, pn->seg, pn->param, x[i]);
+			else
+				tl_expr_param_set(&a->model, pn->seg, pn->param, x[i]);
+		}
+		tl_expr_state_set(a, &a->model, s->gravity);
+		a->alt_of = s;
+		a->alt_gen = s->gen;
+		a->alt_kind = -1;
+		st = eval(&c2, root, out, err);
+	}
+	if (st == TL_OK)
+		st = tl_sobol_estimate(n, nv, yA, yB, yAB, 0, 1, 0.95, idx, &var, err);
+	tl_study_done(d);
+	free(d);
+	free(y);
+	if (st != TL_OK)
+		return st;
+	for (int i = 0; i < nv; i++) {
+		s->sobol.s1[i] = idx[i].s1;
+		s->sobol.st[i] = idx[i].st;
+	}
+	s->sobol.valid = 1;
+	s->sobol.gen = s->gen;
+	s->sobol.root = key;
+	s->sobol.n = n;
+	s->sobol.pool = pool;
+	s->sobol.base_gen = c->base ? c->base->gen : 0;
+	s->sobol.origin_gen = c->origin ? c->origin->gen : 0;
+	return TL_OK;
+}
+
+static tl_status
+sobol_index(const tl_expr_call *k, int total, double *out, tl_error *err)
+{
+	const tl_expr_ctx *c = k->c;
+	const tl_expr_node *pn = &c->pool->node[k->nd->arg[1]];
+	double nd;
+	int i, n;
+	tl_status st;
+
+	if (pn->kind != N_PARAM && pn->kind != N_SEATPARAM)
+		return tl_error_set(err, TL_ERR_INVALID, "%s(EXPR, P, N): P must be a parameter the "
+				    "lesson varies (@vary)", k->f->name);
+	if ((i = vary_index(c->pool, pn)) < 0)
+		return tl_error_set(err, TL_ERR_INVALID, "%s(EXPR, P, N): P is not one of the "
+				    "lesson's @vary values", k->f->name);
+	if ((st = eval(c, k->nd->arg[2], &nd, err)) != TL_OK)
+		return st;
+	if (!(nd >= 2 && nd <= TL_EXPR_MAX_SOBOL_N && nd == floor(nd)))
+		return tl_error_set(err, TL_ERR_INVALID, "%s(EXPR, P, N): N must be a whole number "
+				    "from 2 to %d, not %g", k->f->name, TL_EXPR_MAX_SOBOL_N, nd);
+	n = (int)nd;
+	if ((st = sobol_run(k, n, err)) != TL_OK)
+		return st;
+	return expr_finite_or(total ? c->cur->sobol.st[i] : c->cur->sobol.s1[i], k->f->name, out,
+			      err);
+}
+
+tl_status
+expr_fn_sobol_first(const tl_expr_call *k, double *out, tl_error *err)
+{
+	return sobol_index(k, 0, out, err);
+}
+
+tl_status
+expr_fn_sobol_total(const tl_expr_call *k, double *out, tl_error *err)
+{
+	return sobol_index(k, 1, out, err);
 }
 
 /*

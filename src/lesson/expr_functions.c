@@ -277,6 +277,16 @@ const tl_expr_function tl_expr_functions[] = {
 	  .eval = expr_fn_with,
 	  .help = "value of an expression with parameter P (JOINT.KEY, SEGMENT.KEY, gravity, "
 		  "seat.SECTION.KEY) set to V: a what-if (V is evaluated on the present state)" },
+	{ .name = "sobol_first", .nargs = 3, .arg = { TL_ARG_LAZY, TL_ARG_LAZY, TL_ARG_LAZY },
+	  .args = "EXPR, P, N", .unit = "",
+	  .eval = expr_fn_sobol_first,
+	  .help = "first-order Sobol index of EXPR for P, one of the lesson's @vary values, all "
+		  "varied uniformly together: Saltelli's design of N base rows, as torsolab sweep "
+		  "--analyse" },
+	{ .name = "sobol_total", .nargs = 3, .arg = { TL_ARG_LAZY, TL_ARG_LAZY, TL_ARG_LAZY },
+	  .args = "EXPR, P, N", .unit = "",
+	  .eval = expr_fn_sobol_total,
+	  .help = "total Sobol index of EXPR for P (Jansen's estimator), the same design" },
 	{ .name = "impact", .nargs = 1, .arg = { TL_ARG_METRIC }, .args = "METRIC", .unit = "SI",
 	  .eval = expr_fn_impact,
 	  .help = "a figure of the seat-coupled rear impact of the present model (@seat, "

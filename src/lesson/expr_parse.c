@@ -729,6 +729,59 @@ tl_expr_parse(tl_expr_pool *pool, const char *text, const tl_model *m, const cha
 	return TL_OK;
 }
 
+/* "WORD" with blanks after it at *s: moved past both; 0 when *s does not start so. */
+static int
+take_word(const char **s, const char *word)
+{
+	size_t n = strlen(word);
+
+	if (strncmp(*s, word, n) != 0 || !(((*s)[n] == ' ') || (*s)[n] == '\t'))
+		return 0;
+	*s += n;
+	while (**s == ' ' || **s == '\t')
+		(*s)++;
+	return 1;
+}
+
+tl_status
+tl_expr_add_vary(tl_expr_pool *pool, const char *text, const tl_model *m, const char *file,
+		 int line, const char **end, tl_error *err)
+{
+	struct tl_expr_vary v;
+	const char *s = text;
+	tl_status st;
+
+	if (pool->nvary == TL_EXPR_MAX_VARY)
+		return tl_error_at(err, TL_ERR_INVALID, file, line, "more than %d @vary values",
+				   TL_EXPR_MAX_VARY);
+	if ((st = tl_expr_parse(pool, s, m, file, line, &v.param, &s, err)) != TL_OK)
+		return st;
+	if (pool->node[v.param].kind != N_PARAM && pool->node[v.param].kind != N_SEATPARAM)
+		return tl_error_at(err, TL_ERR_SYNTAX, file, line,
+				   "@vary PARAM from LOW to HIGH: PARAM must be a parameter "
+				   "(JOINT.KEY, SEGMENT.KEY, gravity or seat.SECTION.KEY)");
+	for (int i = 0; i < pool->nvary; i++) {
+		const tl_expr_node *o = &pool->node[pool->vary[i].param];
+		const tl_expr_node *pn = &pool->node[v.param];
+
+		if (o->kind == pn->kind && o->seg == pn->seg && o->param == pn->param)
+			return tl_error_at(err, TL_ERR_INVALID, file, line,
+					   "@vary: that parameter is varied already");
+	}
+	if (!take_word(&s, "from"))
+		return tl_error_at(err, TL_ERR_SYNTAX, file, line, "@vary PARAM from LOW to HIGH");
+	if ((st = tl_expr_parse(pool, s, m, file, line, &v.low, &s, err)) != TL_OK)
+		return st;
+	if (!take_word(&s, "to"))
+		return tl_error_at(err, TL_ERR_SYNTAX, file, line, "@vary PARAM from LOW to HIGH");
+	if ((st = tl_expr_parse(pool, s, m, file, line, &v.high, &s, err)) != TL_OK)
+		return st;
+	pool->vary[pool->nvary++] = v;
+	if (end)
+		*end = s;
+	return TL_OK;
+}
+
 tl_status
 tl_expr_define(tl_expr_pool *pool, const char *name, int root, const tl_model *m,
 	       const char *file, int line, tl_error *err)

@@ -388,6 +388,18 @@ directive(lparser *p, char *line)
 		p->at = W_INTRO;
 	if (strcmp(word, "let") == 0)
 		return parse_let(p, rest);
+	if (strcmp(word, "vary") == 0) {
+		const char *end;
+		tl_status st;
+
+		if (t != NULL)
+			return lesson_parse_error(p, TL_ERR_SYNTAX,
+						  "@vary belongs before the first @task");
+		if ((st = tl_expr_add_vary(&l->pool, rest, &l->model_file, p->file, p->line,
+					   &end, p->err)) != TL_OK)
+			return st;
+		return lesson_expect_end(p, end, "@vary PARAM from LOW to HIGH");
+	}
 	if (strcmp(word, "claim") == 0) {
 		/* checked where the text it stands in is true (lesson_check.c) */
 		switch (p->at) {
@@ -412,7 +424,7 @@ directive(lparser *p, char *line)
 	}
 	return lesson_parse_error(p, TL_ERR_SYNTAX,
 		    "unknown directive @%s (see torsolab-lessons(7): lesson, summary, model, "
-		    "targets, pulse, seat, excitation, frequencies, let, claim, set, lock, unlock, gravity, "
+		    "targets, pulse, seat, excitation, frequencies, let, vary, claim, set, lock, unlock, gravity, "
 		    "solve, identify, task, goal, change, predict, hint, done, solution)",
 		    word);
 }
