@@ -133,6 +133,46 @@ run lesson "$TMPD/sob/bad.txt"
 expect_status 65 "@vary without from"
 expect_stderr_line "bad.txt:3: @vary PARAM from LOW to HIGH" "@vary's syntax error names file and line"
 
+# --- the same indices as torsolab sweep --analyse ---
+# The lesson's sobol_first/sobol_total are the studies engine's design and
+# estimators: for the same values, ranges and base rows they must give what
+# `sweep --design saltelli` then `sweep --analyse` give, to the analysis
+# file's 4 decimals (here of the rear impact's T1 peak and NIC over the
+# frame's stiffness and damping; 4 base rows, 16 impacts: the numbers are
+# estimates far from converged, which is not what is compared).
+for d in seats pulses ranges; do ln -s "$top_srcdir/data/$d" "$TMPD/data/$d"; done
+cat >"$TMPD/sob/impact.txt" <<EOT
+@lesson Sobol indices as the sweep's
+@model seated-torso
+@seat paper-seat
+@pulse euroncap-medium
+@vary seat.backrest.frame_stiffness from 5e3 to 2e4
+@vary seat.backrest.frame_damping from 16.6 to 100
+@let t1 = impact(t1_ax_peak)
+@let nic = impact(nic_max)
+EOT
+run sweep --design saltelli -n 4 --vary frame_stiffness=5e3:2e4 --vary frame_damping=16.6:100 \
+	-j 1 -o "$TMPD/sob/study.csv"
+expect_status 0 "sweep --design saltelli -n 4 over the frame"
+run sweep --analyse "$TMPD/sob/study.csv" --bootstrap 10
+expect_status 0 "sweep --analyse"
+cp "$TMPD/out" "$TMPD/sob/analysis.csv"
+for spec in "t1 t1_ax_peak frame_stiffness" "t1 t1_ax_peak frame_damping" \
+	    "nic nic_max frame_stiffness" "nic nic_max frame_damping"; do
+	set -- $spec
+	for idx in first total; do
+		run lesson "$TMPD/sob/impact.txt" --eval "sobol_$idx($1, seat.backrest.$3, 4)"
+		expect_status 0 "sobol_$idx($1, seat.backrest.$3, 4)"
+		got=$(awk '{ printf "%.4f", $1 }' "$TMPD/out")
+		col=3; [ "$idx" = total ] && col=6
+		want=$(awk -F, -v m="flexible.$2" -v v="$3" -v c="$col" \
+			'$1 == m && $2 == v { print $c }' "$TMPD/sob/analysis.csv")
+		checks=$((checks + 1))
+		[ -n "$want" ] && [ "$got" = "$want" ] ||
+			fail "sobol_$idx($1, $3): lesson $got, sweep --analyse '$want'"
+	done
+done
+
 # --- --check rejects lessons that do not work, one line per failure ---
 cat >"$TMPD/trivial.txt" <<EOT
 @lesson Broken on purpose
