@@ -7,7 +7,8 @@
  * a node pool, and evaluated many times against a tl_expr_state: one model
  * with its full linear analysis (analysis.h) and, computed only when an
  * expression asks for them, its frequency responses (frf.h).  The TUI
- * evaluates on every edit; nothing is allocated per evaluation.
+ * evaluates on every edit; nothing is allocated per evaluation, except by
+ * sobol_first/sobol_total, which allocate their design (once per state).
  *
  * Grammar (precedence low to high; ^ is right-associative, -2^2 = -4):
  *     expr    = term { (+|-) term }
