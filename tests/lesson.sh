@@ -128,6 +128,13 @@ expect_stderr_line "P is not one of the lesson's @vary values" "sobol_first name
 run lesson "$TMPD/sob/sobol.txt" --eval 'sobol_first(y, T1.stiffness, 1)'
 expect_status 1 "sobol_first with one base row"
 expect_stderr_line "N must be a whole number from 2 to 4096, not 1" "sobol_first's N"
+# an output that fails in one run of the design: an error naming the run
+printf '@lesson Fails\n@model models/head-on-t1.ini\n@vary T1.stiffness from 1 to 30\n@let y = sqrt(T1.stiffness - 10)\n' \
+	>"$TMPD/sob/fails.txt"
+run lesson "$TMPD/sob/fails.txt" --eval 'sobol_first(y, T1.stiffness, 8)'
+expect_status 1 "sobol_first of an output that fails in a run"
+expect_stderr_line "sobol_first: run 2 of 24 of its design (@vary value 1 = 8.25): sqrt(-1.75)" \
+	"the failed run is named with its value"
 printf '@lesson Bad vary\n@model models/head-on-t1.ini\n@vary T1.stiffness 10 to 30\n' >"$TMPD/sob/bad.txt"
 run lesson "$TMPD/sob/bad.txt"
 expect_status 65 "@vary without from"

@@ -444,7 +444,15 @@ sobol_run(const tl_expr_call *k, int n, tl_error *err)
 		a->alt_of = s;
 		a->alt_gen = s->gen;
 		a->alt_kind = -1;
-		st = eval(&c2, root, out, err);
+		if ((st = eval(&c2, root, out, err)) != TL_OK) {
+			/* say where: the values of the run that failed */
+			char what[TL_ERROR_MAX];
+
+			snprintf(what, sizeof what, "%s", err->text);
+			tl_error_set(err, st, "%s: run %ld of %ld of its design (@vary value 1 = %g%s): "
+				     "%s", k->f->name, r + 1, d->nruns, x[0], nv > 1 ? ", ..." : "",
+				     what);
+		}
 	}
 	if (st == TL_OK)
 		st = tl_sobol_estimate(n, nv, yA, yB, yAB, 0, 1, 0.95, idx, &var, err);
