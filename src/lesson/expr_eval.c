@@ -503,6 +503,14 @@ sobol_index(const tl_expr_call *k, int total, double *out, tl_error *err)
 }
 
 tl_status
+expr_fn_nvary(const tl_expr_call *k, double *out, tl_error *err)
+{
+	(void)err;
+	*out = k->c->pool->nvary;
+	return TL_OK;
+}
+
+tl_status
 expr_fn_sobol_first(const tl_expr_call *k, double *out, tl_error *err)
 {
 	return sobol_index(k, 0, out, err);

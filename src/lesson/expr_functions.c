@@ -277,6 +277,9 @@ const tl_expr_function tl_expr_functions[] = {
 	  .eval = expr_fn_with,
 	  .help = "value of an expression with parameter P (JOINT.KEY, SEGMENT.KEY, gravity, "
 		  "seat.SECTION.KEY) set to V: a what-if (V is evaluated on the present state)" },
+	{ .name = "nvary", .nargs = V, .args = "", .unit = "",
+	  .eval = expr_fn_nvary,
+	  .help = "number of the lesson's @vary values (k of the Sobol indices' design)" },
 	{ .name = "sobol_first", .nargs = 3, .arg = { TL_ARG_LAZY, TL_ARG_LAZY, TL_ARG_LAZY },
 	  .args = "EXPR, P, N", .unit = "",
 	  .eval = expr_fn_sobol_first,

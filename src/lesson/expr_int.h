@@ -78,7 +78,7 @@ int expr_point_index(const tl_linear *lin, int ptkind, int seg);
 /* The evaluators of tl_expr_functions' rows, by the file that holds them. */
 /* expr_eval.c */
 tl_expr_evaluator expr_fn_start, expr_fn_initial, expr_fn_rigid, expr_fn_flexible, expr_fn_with,
-	expr_fn_sobol_first, expr_fn_sobol_total;
+	expr_fn_sobol_first, expr_fn_sobol_total, expr_fn_nvary;
 /* expr_modal.c */
 tl_expr_evaluator expr_fn_g, expr_fn_ndof, expr_fn_nosc, expr_fn_nunstable, expr_fn_total_mass,
 	expr_fn_f, expr_fn_omega2, expr_fn_fn, expr_fn_zeta, expr_fn_fd,
