@@ -2,8 +2,11 @@
  * test_expr.c - the expression layer under the lessons: each @let quantity
  * is evaluated once per state (issue 14: a chain of quantities that each use
  * the one before twice took 2^n evaluations), its value follows every change
- * of the state, and start(...) keeps its own state's value.
+ * of the state, and start(...) keeps its own state's value; the Sobol
+ * indices of the pendulum's omega^2 over its stiffness and inertia against
+ * their closed form.
  */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "check.h"
@@ -120,6 +123,88 @@ done:
 	tl_expr_pool_done(&pool);
 }
 
+/*
+ * sobol_first/sobol_total against a closed form.  The pendulum's omega^2 =
+ * (k + Kg) / (J + m a^2) (one joint: K = k + Kg, M = J + m a^2, Kg = -m g a
+ * or 0 by the linearisation, independent of k and J) with k uniform on
+ * [k1, k2] and J on [J1, J2] is a product g(k) h(J) of independent
+ * factors, so (Sobol 1993) V_k = Var g (E h)^2, V_J = (E g)^2 Var h,
+ * V_kJ = Var g Var h, S = V_x / V, ST = (V_x + V_kJ) / V, with E h =
+ * ln((J2 + c)/(J1 + c)) / (J2 - J1) and E h^2 = (1/(J1 + c) - 1/(J2 + c)) /
+ * (J2 - J1), c = m a^2.  Saltelli's design of 4096 base rows estimates
+ * them to a few thousandths.
+ */
+static void
+test_sobol(void)
+{
+	tl_frf_grid grid = { TL_FRF_DEFAULT_F0, TL_FRF_DEFAULT_F1, TL_FRF_DEFAULT_DF };
+	tl_expr_state *cur = NULL, *alt = NULL;
+	tl_expr_pool pool;
+	tl_expr_ctx c = { 0 };
+	tl_model m;
+	tl_error err;
+	const double k1 = 20, k2 = 40, J1 = 0.02, J2 = 0.1;
+	const char *expr[4] = { "sobol_first(y, J0.stiffness, 4096)", "sobol_first(y, J0.inertia, 4096)",
+				"sobol_total(y, J0.stiffness, 4096)", "sobol_total(y, J0.inertia, 4096)" };
+	int root[4], kg, ma2, n;
+	double Kg = 0, cm = 0, v;
+
+	pendulum(&m, 30);
+	tl_expr_pool_init(&pool);
+	CHECK(tl_expr_add_vary(&pool, "J0.stiffness from 20 to 40", &m, "test", 1, NULL, &err) == TL_OK,
+	      "@vary J0.stiffness: %s", err.text);
+	CHECK(tl_expr_add_vary(&pool, "J0.inertia from 0.02 to 2*0.05", &m, "test", 2, NULL, &err) ==
+		      TL_OK, "@vary J0.inertia: %s", err.text);
+	CHECK(tl_expr_add_vary(&pool, "J0.inertia from 1 to 2", &m, "test", 3, NULL, &err) != TL_OK,
+	      "a value varied twice is refused");
+	CHECK(define(&pool, &m, "y", "omega2(1)") >= 0, "y");
+	kg = define(&pool, &m, "kg", "Kg(J0,J0)");
+	ma2 = define(&pool, &m, "ma2", "M(J0,J0) - J0.inertia");
+	for (int i = 0; i < 4; i++)
+		CHECK(tl_expr_parse(&pool, expr[i], &m, "test", 1, &root[i], NULL, &err) == TL_OK,
+		      "%s: %s", expr[i], err.text);
+	CHECK(tl_expr_state_alloc(&grid, TL_EXCITE_Z, &cur, &err) == TL_OK &&
+		      tl_expr_state_alloc(&grid, TL_EXCITE_Z, &alt, &err) == TL_OK,
+	      "states: %s", err.text);
+	if (cur == NULL || alt == NULL || kg < 0 || ma2 < 0)
+		goto done;
+	tl_expr_state_set(cur, &m, TL_GRAVITY_MODEL);
+	c.pool = &pool;
+	c.cur = cur;
+	c.alt = alt;
+	CHECK(tl_expr_eval(&c, kg, &Kg, &err) == TL_OK && tl_expr_eval(&c, ma2, &cm, &err) == TL_OK,
+	      "Kg, m a^2: %s", err.text);
+	{
+		double Eg = (k1 + k2) / 2 + Kg, Vg = (k2 - k1) * (k2 - k1) / 12;
+		double Eh = log((J2 + cm) / (J1 + cm)) / (J2 - J1);
+		double Eh2 = (1 / (J1 + cm) - 1 / (J2 + cm)) / (J2 - J1), Vh = Eh2 - Eh * Eh;
+		double Vk = Vg * Eh * Eh, VJ = Eg * Eg * Vh, VkJ = Vg * Vh, V = Vk + VJ + VkJ;
+		double want[4] = { Vk / V, VJ / V, (Vk + VkJ) / V, (VJ + VkJ) / V };
+
+		CHECK(VkJ / V > 0.001, "the closed form has an interaction (%g)", VkJ / V);
+		for (int i = 0; i < 4; i++) {
+			CHECK(tl_expr_eval(&c, root[i], &v, &err) == TL_OK, "%s: %s", expr[i], err.text);
+			CHECK(fabs(v - want[i]) < 0.01, "%s = %.5f, closed form %.5f", expr[i], v,
+			      want[i]);
+		}
+	}
+	/* the four indices came from one design: y was evaluated N (k + 2) times */
+	n = 4096 * 4;
+	CHECK(pool.memo[0].evaluations == (unsigned long)n,
+	      "y evaluated %lu times for four indices, not once per run (%d)",
+	      pool.memo[0].evaluations, n);
+	/* inside with(...) there is no scratch state for the design */
+	c.alt = NULL;
+	CHECK(tl_expr_eval(&c, root[0], &v, &err) == TL_OK, "a cached index needs no design");
+	tl_expr_state_set(cur, &m, TL_GRAVITY_MODEL);
+	CHECK(tl_expr_eval(&c, root[0], &v, &err) != TL_OK && strstr(err.text, "cannot go inside"),
+	      "a design without a scratch state is refused: %s", err.text);
+done:
+	tl_expr_state_free(cur);
+	tl_expr_state_free(alt);
+	tl_expr_pool_done(&pool);
+}
+
 /* Every function of the language has its evaluator in its row, and a unique name. */
 static void
 test_function_table(void)
@@ -140,5 +225,6 @@ main(void)
 {
 	test_let_chain();
 	test_function_table();
+	test_sobol();
 	return check_done("test_expr");
 }
