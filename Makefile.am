@@ -208,7 +208,9 @@ dist_lessons_DATA = \
 	lessons/09-nic-seat-study.txt \
 	lessons/10-gravity-stiffness.txt \
 	lessons/11-identifiability.txt \
-	lessons/12-shock-spectra.txt
+	lessons/12-shock-spectra.txt \
+	lessons/13-classical-damping.txt \
+	lessons/14-sobol-sweep.txt
 lessonmodelsdir = $(pkgdatadir)/lessons/models
 dist_lessonmodels_DATA = \
 	lessons/models/head-on-t1.ini \
@@ -338,7 +340,7 @@ EXTRA_DIST += tests/layers.sh
 EXTRA_DIST += tests/parser_cuts.sh tests/lesson_limits.sh tests/messages.sh tests/stdout_full.sh \
 	tests/output_files.sh tests/clang.sh tests/user_text.sh tests/sweep.sh tests/sweep_parallel.sh
 EXTRA_DIST += tests/cli.sh tests/parser_errors.sh tests/independent.sh tests/lesson.sh \
-	tests/independent_modes.py tests/man.sh tests/lib.sh
+	tests/independent_modes.py tests/independent_damping.py tests/man.sh tests/lib.sh
 EXTRA_DIST += tests/pulse.sh tests/impact.sh
 EXTRA_DIST += tests/identify.sh
 
