@@ -409,7 +409,12 @@ sobol_once(long n, int k, const double *yA, const double *yB, const double *yAB,
 		for (long t = 0; t < n; t++) {
 			long j = idx[t];
 			double ab = yAB[(size_t)j * k + i];
-			f += yB[j] * (ab - yA[j]);              /* Saltelli 2010 (b) */
+			/* Saltelli 2010 (b), with f(B) centred on the mean: the
+			 * same expectation (E[f(A_B^i) - f(A)] = 0), without the
+			 * sampling noise mean * sum(f(A_B^i) - f(A)) / n that
+			 * otherwise grows with mean^2 / V (a mode frequency, a
+			 * T1 peak: outputs far from zero) */
+			f += (yB[j] - mean) * (ab - yA[j]);
 			tt += (yA[j] - ab) * (yA[j] - ab);      /* Jansen 1999 */
 		}
 		s1[i] = var > 0 ? f / n / var : NAN;
