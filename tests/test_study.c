@@ -222,6 +222,31 @@ test_ishigami(void)
 		tl_sobol_estimate(n, 3, yA, yB, yAB, 500, 2010, 0.95, again, &v, &err);
 		CHECK(memcmp(again, ix, sizeof ix) == 0, "bootstrap reproducible from its seed");
 	}
+	/* the estimators do not depend on a constant added to the output (the
+	 * centred first-order one, Jansen's total): Ishigami + 1000 */
+	{
+		tl_sobol_index shifted[3];
+		double *sA = malloc((size_t)n * sizeof *sA), *sB = malloc((size_t)n * sizeof *sB);
+		double *sAB = malloc((size_t)n * 3 * sizeof *sAB), v2 = 0;
+		CHECK(sA && sB && sAB, "memory for the shifted outputs");
+		for (long j = 0; sA && sB && sAB && j < n; j++) {
+			sA[j] = yA[j] + 1000;
+			sB[j] = yB[j] + 1000;
+			for (int i = 0; i < 3; i++)
+				sAB[j * 3 + i] = yAB[j * 3 + i] + 1000;
+		}
+		if (sA && sB && sAB &&
+		    tl_sobol_estimate(n, 3, sA, sB, sAB, 0, 1, 0.95, shifted, &v2, &err) == TL_OK)
+			for (int i = 0; i < 3; i++) {
+				CHECK_ABS("S1 of Ishigami + 1000", shifted[i].s1, ix[i].s1, 1e-6);
+				CHECK_ABS("ST of Ishigami + 1000", shifted[i].st, ix[i].st, 1e-6);
+			}
+		else
+			CHECK(0, "shifted estimate: %s", err.text);
+		free(sA);
+		free(sB);
+		free(sAB);
+	}
 	for (long j = 0; j < n; j++)
 		yA[j] = yB[j] = 1;
 	for (long j = 0; j < 3 * n; j++)
