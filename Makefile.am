@@ -53,7 +53,8 @@ src_libtorsolab_a_SOURCES = \
 	src/core/metrics.c src/core/metrics.h \
 	src/core/paper.c src/core/paper.h \
 	src/core/ranges.c src/core/ranges.h \
-	src/core/study.c src/core/study.h
+	src/core/study.c src/core/study.h \
+	src/core/optimise.c src/core/optimise.h
 
 CORE_LIBS = src/libtorsolab.a $(GSL_LIBS) $(LINALG_LIBS) $(LIBS)
 
@@ -263,7 +264,8 @@ check_PROGRAMS = \
 	tests/test_strbuf \
 	tests/test_csv \
 	tests/test_expr \
-	tests/test_study
+	tests/test_study \
+	tests/test_optimise
 tests_test_ini_SOURCES = tests/test_ini.c tests/check.h
 tests_test_ini_LDADD = $(CORE_LIBS)
 tests_test_model_SOURCES = tests/test_model.c tests/check.h
@@ -308,6 +310,8 @@ tests_test_csv_SOURCES = tests/test_csv.c tests/check.h
 tests_test_csv_LDADD = $(CORE_LIBS)
 tests_test_study_SOURCES = tests/test_study.c tests/check.h
 tests_test_study_LDADD = $(CORE_LIBS)
+tests_test_optimise_SOURCES = tests/test_optimise.c tests/check.h
+tests_test_optimise_LDADD = $(CORE_LIBS)
 
 TESTS = $(check_PROGRAMS) \
 	tests/cli.sh \

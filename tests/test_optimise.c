@@ -1,0 +1,260 @@
+/*
+ * test_optimise.c - the optimiser (core/optimise.h) on analytic functions
+ * whose minima are known: Rosenbrock's valley inside its bounds (minimum
+ * (1, 1)); a shifted quadratic whose constrained minimum has an active
+ * bound and an active constraint, solved by hand from the KKT conditions;
+ * a minimum on a corner (exact, revisited points not run again, the
+ * neighbourhood's one-sided moves); failed runs in the way; the budget; a
+ * failing start and an error of the function.
+ */
+#include "config.h"
+#include "check.h"
+#include "../src/core/optimise.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+typedef struct ctx {
+	int kind;
+	long calls;
+	long fail_at_call;       /* the call that returns an error (0: none) */
+} ctx;
+
+enum { ROSENBROCK, KKT, CORNER, HOLE, START_FAILS };
+
+static tl_status
+fn(void *vc, const double *x, double *f, double *c, int *ok, tl_error *err)
+{
+	ctx *k = vc;
+
+	k->calls++;
+	if (k->fail_at_call && k->calls == k->fail_at_call)
+		return tl_error_set(err, TL_ERR_IO, "cannot write the run");
+	*ok = 1;
+	switch (k->kind) {
+	case ROSENBROCK:
+		*f = 100 * (x[1] - x[0] * x[0]) * (x[1] - x[0] * x[0]) + (1 - x[0]) * (1 - x[0]);
+		break;
+	case KKT:
+		*f = (x[0] - 3) * (x[0] - 3) + (x[1] - 2) * (x[1] - 2);
+		c[0] = x[0] + x[1];     /* <= 3.5 */
+		c[1] = x[1];            /* >= 0.5: inactive at the optimum */
+		break;
+	case CORNER:
+		*f = x[0] + 2 * x[1];
+		break;
+	case HOLE:
+		/* a failed run wherever x + y > 1 (a "divergence"); the minimum is outside it */
+		*ok = x[0] + x[1] <= 1.0;
+		*f = *ok ? (x[0] - 0.7) * (x[0] - 0.7) + (x[1] - 0.2) * (x[1] - 0.2) : NAN;
+		break;
+	case START_FAILS:
+		*ok = x[0] > 0.5;
+		*f = x[0];
+		break;
+	}
+	return TL_OK;
+}
+
+static void
+setup(tl_opt_problem *p, ctx *k, int kind, int n)
+{
+	tl_opt_problem_init(p);
+	memset(k, 0, sizeof *k);
+	k->kind = kind;
+	p->n = n;
+	p->fn = fn;
+	p->ctx = k;
+}
+
+static void
+test_rosenbrock(void)
+{
+	tl_opt_problem p;
+	tl_opt_result r;
+	tl_error err;
+	ctx k;
+
+	setup(&p, &k, ROSENBROCK, 2);
+	p.lo[0] = -2, p.hi[0] = 2, p.x0[0] = -1.2;
+	p.lo[1] = -1, p.hi[1] = 3, p.x0[1] = 1;
+	p.budget = 5000;
+	p.xtol = 1e-7;
+	CHECK(tl_optimise(&p, &r, &err) == TL_OK, "rosenbrock: %s", err.text);
+	if (r.nruns == 0)
+		return;
+	CHECK(r.converged && r.feasible, "rosenbrock converged %d feasible %d", r.converged,
+	      r.feasible);
+	CHECK_ABS("rosenbrock x", r.run[r.best].x[0], 1.0, 1e-4);
+	CHECK_ABS("rosenbrock y", r.run[r.best].x[1], 1.0, 2e-4);
+	CHECK(r.run[r.best].f < 1e-8, "rosenbrock f %g", r.run[r.best].f);
+	CHECK(k.calls == r.nruns, "every distinct point run once: %ld calls, %ld runs", k.calls,
+	      r.nruns);
+	CHECK(r.nsearch <= p.budget && r.nruns == r.nsearch + 4,
+	      "search %ld runs in the budget, + 4 neighbours = %ld", r.nsearch, r.nruns);
+	CHECK(r.rounds == 1, "no constraints: one round (%d)", r.rounds);
+	/* the neighbourhood of the minimum is worse on every side */
+	for (int i = 0; i < 2; i++) {
+		CHECK(r.near_lo[i] >= 0 && r.near_hi[i] >= 0, "both neighbours of %d run", i);
+		if (r.near_lo[i] >= 0 && r.near_hi[i] >= 0) {
+			CHECK(r.run[r.near_lo[i]].f > r.run[r.best].f &&
+			      r.run[r.near_hi[i]].f > r.run[r.best].f, "neighbours of %d worse", i);
+			CHECK_ABS("neighbour step", r.run[r.near_hi[i]].x[i] - r.run[r.best].x[i],
+				  0.02 * (p.hi[i] - p.lo[i]), 1e-12);
+			CHECK(r.run[r.near_lo[i]].round == -1, "a neighbour is marked as one");
+		}
+	}
+	CHECK(!r.near_better, "no neighbour better");
+	tl_opt_result_done(&r);
+}
+
+/*
+ * min (x - 3)^2 + (y - 2)^2 on x in [0, 2], y in [0, 4], x + y <= 3.5, y >= 0.5.
+ * KKT at (2, 1.5): grad f = (-2, -1) = -(lambda_x (1, 0) + lambda_c (1, 1)) gives
+ * lambda_c = 1, lambda_x = 1, both > 0: the bound x <= 2 and the constraint are
+ * active, y >= 0.5 is not; f = 1 + 0.25 = 1.25, and no feasible point does better.
+ */
+static void
+test_kkt(void)
+{
+	tl_opt_problem p;
+	tl_opt_result r;
+	tl_error err;
+	ctx k;
+
+	setup(&p, &k, KKT, 2);
+	p.lo[0] = 0, p.hi[0] = 2, p.x0[0] = 0.5;
+	p.lo[1] = 0, p.hi[1] = 4, p.x0[1] = 3.5;   /* infeasible start: 4 > 3.5 */
+	p.ncons = 2;
+	p.bound[0] = 3.5, p.ge[0] = 0;
+	p.bound[1] = 0.5, p.ge[1] = 1;
+	p.budget = 2000;
+	p.xtol = 1e-6;
+	CHECK(tl_optimise(&p, &r, &err) == TL_OK, "kkt: %s", err.text);
+	if (r.nruns == 0)
+		return;
+	CHECK(r.feasible && r.run[r.best].feasible, "the answer meets the constraints");
+	CHECK(r.run[r.best].c[0] <= 3.5 && r.run[r.best].c[1] >= 0.5, "c = %.9g, %.9g",
+	      r.run[r.best].c[0], r.run[r.best].c[1]);
+	CHECK(r.run[r.best].x[0] == 2.0, "x on its bound exactly: %.17g", r.run[r.best].x[0]);
+	CHECK_ABS("kkt y", r.run[r.best].x[1], 1.5, 1e-3);
+	CHECK_ABS("kkt f", r.run[r.best].f, 1.25, 2e-3);
+	CHECK(r.run[r.best].f >= 1.25 - 1e-12, "a feasible point cannot beat the optimum: %.12g",
+	      r.run[r.best].f);
+	CHECK(r.rounds == 3, "constraints: three penalty rounds (%d)", r.rounds);
+	CHECK(!r.run[0].feasible, "the start was infeasible");
+	/* the values run stayed inside the box */
+	for (long q = 0; q < r.nruns; q++)
+		CHECK(r.run[q].x[0] >= 0 && r.run[q].x[0] <= 2 && r.run[q].x[1] >= 0 &&
+		      r.run[q].x[1] <= 4, "run %ld inside the box", q);
+	CHECK(r.near_hi[0] == -1 && r.near_lo[0] >= 0, "x on its upper bound: one neighbour");
+	tl_opt_result_done(&r);
+}
+
+static void
+test_corner(void)
+{
+	tl_opt_problem p;
+	tl_opt_result r;
+	tl_error err;
+	ctx k;
+
+	setup(&p, &k, CORNER, 2);
+	p.lo[0] = -1, p.hi[0] = 1, p.x0[0] = 0.4;
+	p.lo[1] = 10, p.hi[1] = 30, p.x0[1] = 25;
+	CHECK(tl_optimise(&p, &r, &err) == TL_OK, "corner: %s", err.text);
+	if (r.nruns == 0)
+		return;
+	CHECK(r.run[r.best].x[0] == -1 && r.run[r.best].x[1] == 10, "the corner exactly: %.17g %.17g",
+	      r.run[r.best].x[0], r.run[r.best].x[1]);
+	CHECK(r.nrevisits > 0, "clamped points outside the box are taken from the record (%ld)",
+	      r.nrevisits);
+	CHECK(k.calls == r.nruns, "%ld calls for %ld distinct runs", k.calls, r.nruns);
+	CHECK(r.near_lo[0] == -1 && r.near_lo[1] == -1 && r.near_hi[0] >= 0 && r.near_hi[1] >= 0,
+	      "on the lower bounds only the upward moves are run");
+	tl_opt_result_done(&r);
+}
+
+static void
+test_hole(void)
+{
+	tl_opt_problem p;
+	tl_opt_result r;
+	tl_error err;
+	ctx k;
+
+	setup(&p, &k, HOLE, 2);
+	p.lo[0] = 0, p.hi[0] = 1, p.x0[0] = 0.1;
+	p.lo[1] = 0, p.hi[1] = 1, p.x0[1] = 0.9;
+	p.xtol = 1e-5;
+	p.budget = 1000;
+	CHECK(tl_optimise(&p, &r, &err) == TL_OK, "hole: %s", err.text);
+	if (r.nruns == 0)
+		return;
+	CHECK(r.nfailed > 0, "runs failed on the way (%ld)", r.nfailed);
+	CHECK(r.run[r.best].ok, "the answer is a run that ended");
+	CHECK_ABS("hole x", r.run[r.best].x[0], 0.7, 1e-3);
+	CHECK_ABS("hole y", r.run[r.best].x[1], 0.2, 1e-3);
+	CHECK(r.converged, "converged past the failures");
+	tl_opt_result_done(&r);
+}
+
+static void
+test_limits(void)
+{
+	tl_opt_problem p;
+	tl_opt_result r;
+	tl_error err;
+	ctx k;
+
+	/* a budget smaller than the search needs */
+	setup(&p, &k, ROSENBROCK, 2);
+	p.lo[0] = -2, p.hi[0] = 2, p.x0[0] = -1.2;
+	p.lo[1] = -1, p.hi[1] = 3, p.x0[1] = 1;
+	p.budget = 12;
+	p.near = 0;
+	CHECK(tl_optimise(&p, &r, &err) == TL_OK, "budget: %s", err.text);
+	CHECK(r.nsearch == 12 && r.nruns == 12 && !r.converged,
+	      "budget 12: %ld runs, converged %d", r.nsearch, r.converged);
+	CHECK(r.run[r.best].f <= r.run[0].f, "no worse than the start");
+	for (int i = 0; i < 2; i++)
+		CHECK(r.near_lo[i] == -1 && r.near_hi[i] == -1, "near 0: no neighbourhood");
+	tl_opt_result_done(&r);
+
+	setup(&p, &k, START_FAILS, 1);
+	p.lo[0] = 0, p.hi[0] = 1, p.x0[0] = 0.2;
+	CHECK(tl_optimise(&p, &r, &err) == TL_ERR_INVALID && strstr(err.text, "start point failed"),
+	      "a failing start is an error: %s", err.text);
+	CHECK(r.nruns == 0 && r.run == NULL, "freed on error");
+
+	setup(&p, &k, ROSENBROCK, 2);
+	p.lo[0] = -2, p.hi[0] = 2, p.x0[0] = -1.2;
+	p.lo[1] = -1, p.hi[1] = 3, p.x0[1] = 1;
+	k.fail_at_call = 5;
+	CHECK(tl_optimise(&p, &r, &err) == TL_ERR_IO && strstr(err.text, "cannot write"),
+	      "the function's error passes up: %s", err.text);
+	CHECK(k.calls == 5, "and stops the search (%ld calls)", k.calls);
+
+	setup(&p, &k, ROSENBROCK, 2);
+	p.lo[0] = 1, p.hi[0] = 1;
+	p.lo[1] = -1, p.hi[1] = 3;
+	CHECK(tl_optimise(&p, &r, &err) == TL_ERR_INVALID, "an empty range is refused");
+	setup(&p, &k, ROSENBROCK, 2);
+	p.lo[0] = -1, p.hi[0] = 1, p.lo[1] = -1, p.hi[1] = 1;
+	p.budget = 2;
+	CHECK(tl_optimise(&p, &r, &err) == TL_ERR_INVALID && strstr(err.text, "budget"),
+	      "a budget below a simplex is refused: %s", err.text);
+	CHECK(k.calls == 0, "nothing run for a bad problem");
+}
+
+int
+main(void)
+{
+	test_rosenbrock();
+	test_kkt();
+	test_corner();
+	test_hole();
+	test_limits();
+	return check_done("test_optimise");
+}
