@@ -56,7 +56,8 @@ enum {
 	OPT_SEAT = 's', OPT_PULSE = 'p', OPT_JOBS = 'j', OPT_OUT = 'o', OPT_N = 'n',
 	OPT_TORSO = 0x3001, OPT_DESIGN, OPT_VARY, OPT_RANGES, OPT_LEVELS, OPT_SEED, OPT_BASE,
 	OPT_SHARD, OPT_FORCE, OPT_RESUME, OPT_MERGE, OPT_ANALYSE, OPT_BOOT, OPT_CONF,
-	OPT_RATE, OPT_DURATION, OPT_TOL, OPT_ACCEPT, OPT_ABC_POINTS, OPT_ABC_MM, OPT_BINS
+	OPT_RATE, OPT_DURATION, OPT_TOL, OPT_ACCEPT, OPT_ABC_POINTS, OPT_ABC_MM, OPT_BINS,
+	OPT_OPTIMISE, OPT_CONSTRAINT, OPT_BUDGET, OPT_STEP, OPT_XTOL, OPT_NEAR
 };
 
 /* ---- signals ------------------------------------------------------------- */
@@ -85,8 +86,8 @@ catch_stop(void)
 
 /* The shortest %.Ng (15 to 17 digits) that reads back as v: a row's values
  * are exactly the run's, and 0.04 stays "0.04". */
-static void
-fmt_exact(double v, char *buf, size_t size)
+void
+sweep_fmt_exact(double v, char *buf, size_t size)
 {
 	for (int d = 15; d <= 17; d++) {
 		snprintf(buf, size, "%.*g", d, v);
@@ -102,21 +103,19 @@ torso_name(int t)
 }
 
 
-/* One run: values, every metric of each torso, status; a malloc'ed line with '\n'. */
-static char *
-format_row(long run, const tl_study *s, const sweep_args *a, const tl_impact_metrics *m,
-	   int ok, const char *why)
+char *
+sweep_format_row(long run, const tl_study *s, const double *x, const sweep_args *a,
+		 const tl_impact_metrics *m, int ok, const char *why)
 {
 	char *text = NULL, v[40];
 	size_t size = 0;
 	FILE *fp = open_memstream(&text, &size);
-	const double *x = tl_study_point(s, run);
 
 	if (fp == NULL)
 		return NULL;
 	fprintf(fp, "%ld", run);
 	for (int i = 0; i < s->nvars; i++) {
-		fmt_exact(x[i], v, sizeof v);
+		sweep_fmt_exact(x[i], v, sizeof v);
 		fprintf(fp, ",%s", v);
 	}
 	for (int t = 0; t < a->ntorso; t++) {
@@ -177,18 +176,9 @@ format_row(long run, const tl_study *s, const sweep_args *a, const tl_impact_met
 
 /* ---- the inputs and one run ------------------------------------------------ */
 
-typedef struct sweep_inputs {
-	tl_model model;
-	tl_seat seat;
-	tl_pulse pulse;
-	tl_ranges ranges;
-	char ranges_path[TL_PATH_MAX];
-	int have_ranges;
-} sweep_inputs;
-
-static void
-run_point(const tl_study *s, const sweep_args *a, const sweep_inputs *in, long run,
-	  tl_model *m, tl_seat *seat, tl_pulse *p, char **row)
+void
+sweep_run_point(const tl_study *s, const sweep_args *a, const sweep_inputs *in, long run,
+		const double *x, tl_model *m, tl_seat *seat, tl_pulse *p, char **row)
 {
 	tl_impact_metrics mt[2];
 	tl_error err;
@@ -199,7 +189,7 @@ run_point(const tl_study *s, const sweep_args *a, const sweep_inputs *in, long r
 	*seat = in->seat;
 	tl_pulse_init(p);
 	if (tl_pulse_copy(p, &in->pulse, &err) != TL_OK ||
-	    tl_study_apply(s, run, seat, m, p, &err) != TL_OK) {
+	    tl_study_apply_values(s, x, seat, m, p, &err) != TL_OK) {
 		ok = 0;
 		snprintf(why, sizeof why, "%s", err.text);
 	}
@@ -217,7 +207,7 @@ run_point(const tl_study *s, const sweep_args *a, const sweep_inputs *in, long r
 		}
 	}
 	tl_pulse_done(p);
-	*row = format_row(run, s, a, mt, ok, why);
+	*row = sweep_format_row(run, s, x, a, mt, ok, why);
 }
 
 /* ---- the header -------------------------------------------------------------- */
@@ -240,8 +230,8 @@ file_line(FILE *fp, const char *what, const char *path)
  * there is one, then the column line.  Written into a memory buffer so
  * that --resume can compare it with the file's.
  */
-static int
-format_header(const tl_study *s, const sweep_args *a, const sweep_inputs *in, char **text)
+int
+sweep_format_header(const tl_study *s, const sweep_args *a, const sweep_inputs *in, char **text)
 {
 	size_t size = 0;
 	FILE *fp = open_memstream(text, &size);
@@ -252,8 +242,16 @@ format_header(const tl_study *s, const sweep_args *a, const sweep_inputs *in, ch
 		return TL_EXIT_SOFTWARE;
 	fprintf(fp, "# torsolab %s sweep: one row per run (torsolab(1), SWEEP FILES)\n",
 		PACKAGE_VERSION);
-	fprintf(fp, "# command: torsolab sweep --design %s", tl_design_name(s->design));
-	if (s->design != TL_DESIGN_GRID)
+	if (s->design == TL_DESIGN_OPTIMISE) {
+		fprintf(fp, "# command: torsolab sweep --optimise=%s", a->optimise);
+		for (int j = 0; j < a->nconstraint; j++)
+			fprintf(fp, " --constraint '%s'", a->constraint[j]);
+		fprintf(fp, " --budget %ld --step %.10g --xtol %.10g --near %.10g", a->budget,
+			a->step, a->xtol, a->near);
+	} else {
+		fprintf(fp, "# command: torsolab sweep --design %s", tl_design_name(s->design));
+	}
+	if (s->design != TL_DESIGN_GRID && s->design != TL_DESIGN_OPTIMISE)
 		fprintf(fp, " -n %ld", s->n);
 	if (s->design == TL_DESIGN_LHS || (s->design == TL_DESIGN_SALTELLI && s->base_random))
 		fprintf(fp, " --seed %" PRIu64, s->seed);
@@ -261,8 +259,8 @@ format_header(const tl_study *s, const sweep_args *a, const sweep_inputs *in, ch
 		fprintf(fp, " --base %s", s->base_random ? "random" : "sobol");
 	fprintf(fp, " --torso %s", a->ntorso == 2 ? "both" : torso_name(a->torso[0]));
 	for (int i = 0; i < s->nvars; i++) {
-		fmt_exact(s->var[i].range.low, lo, sizeof lo);
-		fmt_exact(s->var[i].range.high, hi, sizeof hi);
+		sweep_fmt_exact(s->var[i].range.low, lo, sizeof lo);
+		sweep_fmt_exact(s->var[i].range.high, hi, sizeof hi);
 		fprintf(fp, " --vary '%s=%s:%s", s->var[i].range.name, lo, hi);
 		if (s->design == TL_DESIGN_GRID)
 			fprintf(fp, ":%d", s->var[i].levels);
@@ -284,8 +282,8 @@ format_header(const tl_study *s, const sweep_args *a, const sweep_inputs *in, ch
 	for (int i = 0; i < s->nvars; i++) {
 		const tl_range *r = &s->var[i].range;
 		const char *unit = tl_range_unit(r);
-		fmt_exact(r->low, lo, sizeof lo);
-		fmt_exact(r->high, hi, sizeof hi);
+		sweep_fmt_exact(r->low, lo, sizeof lo);
+		sweep_fmt_exact(r->high, hi, sizeof hi);
 		fprintf(fp, "# value %s: %s [%s]", r->name, tl_range_file_name(r->file),
 			r->section[0]);
 		for (int k = 1; k < r->nsections; k++)
@@ -383,6 +381,13 @@ parse_args(int argc, char **argv, sweep_args *a)
 		{ "abc-points", required_argument, NULL, OPT_ABC_POINTS },
 		{ "abc-mm", required_argument, NULL, OPT_ABC_MM },
 		{ "bins", required_argument, NULL, OPT_BINS },
+		{ "optimise", optional_argument, NULL, OPT_OPTIMISE },
+		{ "optimize", optional_argument, NULL, OPT_OPTIMISE },
+		{ "constraint", required_argument, NULL, OPT_CONSTRAINT },
+		{ "budget", required_argument, NULL, OPT_BUDGET },
+		{ "step", required_argument, NULL, OPT_STEP },
+		{ "xtol", required_argument, NULL, OPT_XTOL },
+		{ "near", required_argument, NULL, OPT_NEAR },
 		{ "help", no_argument, NULL, 'h' },
 		{ NULL, 0, NULL, 0 }
 	};
@@ -407,6 +412,10 @@ parse_args(int argc, char **argv, sweep_args *a)
 	a->tol = 1e-5;
 	a->abc_tol = tl_paper_goal;
 	a->bins = SWEEP_DEFAULT_BINS;
+	a->budget = 200;
+	a->step = 0.1;
+	a->xtol = 1e-3;
+	a->near = 0.02;
 	optind = 1;
 	opterr = 0;
 	while ((c = getopt_long(argc, argv, ":m:s:p:j:o:n:h", longopts, NULL)) != -1) {
@@ -427,7 +436,8 @@ parse_args(int argc, char **argv, sweep_args *a)
 			}
 			break;
 		case OPT_DESIGN:
-			if (tl_design_parse(optarg, &a->design) != 0)
+			a->design_given = 1;
+			if (tl_design_parse(optarg, &a->design) != 0 || a->design == TL_DESIGN_OPTIMISE)
 				return cli_usage(CMD, "--design takes grid, lhs, sobol or saltelli, not "
 						 "'%s'", optarg);
 			break;
@@ -443,11 +453,13 @@ parse_args(int argc, char **argv, sweep_args *a)
 		case OPT_LEVELS:
 			if (parse_long("--levels", optarg, 2, 100000, &v))
 				return TL_EXIT_USAGE;
+			a->levels_given = 1;
 			a->levels = (int)v;
 			break;
 		case OPT_N:
 			if (parse_long("-n", optarg, 1, TL_STUDY_MAX_RUNS, &a->n))
 				return TL_EXIT_USAGE;
+			a->n_given = 1;
 			break;
 		case OPT_SEED: {
 			char *end;
@@ -460,6 +472,7 @@ parse_args(int argc, char **argv, sweep_args *a)
 			break;
 		}
 		case OPT_BASE:
+			a->base_given = 1;
 			if (strcmp(optarg, "sobol") == 0)
 				a->base_random = 0;
 			else if (strcmp(optarg, "random") == 0)
@@ -470,6 +483,7 @@ parse_args(int argc, char **argv, sweep_args *a)
 		case OPT_JOBS:
 			if (parse_long("-j", optarg, 1, SWEEP_MAX_JOBS, &v))
 				return TL_EXIT_USAGE;
+			a->jobs_given = 1;
 			a->jobs = (int)v;
 			break;
 		case OPT_SHARD: {
@@ -523,9 +537,52 @@ parse_args(int argc, char **argv, sweep_args *a)
 			if (parse_real("--tol", optarg, 1e-12, 1e-3, &a->tol))
 				return TL_EXIT_USAGE;
 			break;
+		case OPT_OPTIMISE:
+			a->optimise = optarg && optarg[0] ? optarg : SWEEP_OPT_METRIC;
+			break;
+		case OPT_CONSTRAINT:
+			if (a->nconstraint == SWEEP_MAX_CONSTRAINTS)
+				return cli_usage(CMD, "at most %d --constraint", SWEEP_MAX_CONSTRAINTS);
+			a->constraint[a->nconstraint++] = optarg;
+			a->opt_given = 1;
+			break;
+		case OPT_BUDGET:
+			if (parse_long("--budget", optarg, 2, 1000000, &a->budget))
+				return TL_EXIT_USAGE;
+			a->opt_given = 1;
+			break;
+		case OPT_STEP:
+			if (parse_real("--step", optarg, 1e-6, 1, &a->step))
+				return TL_EXIT_USAGE;
+			a->opt_given = 1;
+			break;
+		case OPT_XTOL:
+			if (parse_real("--xtol", optarg, 1e-12, 0.5, &a->xtol))
+				return TL_EXIT_USAGE;
+			a->opt_given = 1;
+			break;
+		case OPT_NEAR:
+			if (parse_real("--near", optarg, 0, 1, &a->near))
+				return TL_EXIT_USAGE;
+			a->opt_given = 1;
+			break;
 		default:
 			return cli_bad_option(CMD, c, argv);
 		}
+	}
+	if (a->optimise) {
+		if (a->merge || a->analyse || a->resume || a->accept)
+			return cli_usage(CMD, "--optimise goes without --merge, --analyse, --accept and "
+					 "--resume");
+		if (a->design_given || a->n_given || a->seed_given || a->base_given ||
+		    a->levels_given || a->shard_n > 1 || a->jobs_given)
+			return cli_usage(CMD, "--optimise runs its own search, one run after another: "
+					 "--design, -n, --seed, --base, --levels, --shard and -j do "
+					 "not apply");
+		a->design = TL_DESIGN_OPTIMISE;
+	} else if (a->opt_given) {
+		return cli_usage(CMD, "--constraint, --budget, --step, --xtol and --near belong to "
+				 "--optimise");
 	}
 	if (a->merge + (a->analyse != NULL) + (a->resume != NULL) + (a->accept != NULL) > 1)
 		return cli_usage(CMD, "--merge, --analyse, --accept and --resume go alone");
@@ -638,8 +695,8 @@ add_vary(const char *spec, const sweep_args *a, const sweep_inputs *in, tl_study
 	return 0;
 }
 
-static int
-load_inputs(const sweep_args *a, sweep_inputs *in)
+int
+sweep_load_inputs(const sweep_args *a, sweep_inputs *in)
 {
 	tl_gravity_mode grav;
 	tl_error err;
@@ -667,8 +724,8 @@ load_inputs(const sweep_args *a, sweep_inputs *in)
 	return 0;
 }
 
-static int
-build_study(const sweep_args *a, sweep_inputs *in, tl_study *s)
+int
+sweep_build_study(const sweep_args *a, sweep_inputs *in, tl_study *s)
 {
 	tl_error err;
 	int rc;
@@ -701,6 +758,8 @@ build_study(const sweep_args *a, sweep_inputs *in, tl_study *s)
 	for (int k = 0; k < a->nvary; k++)
 		if ((rc = add_vary(a->vary[k], a, in, s)) != 0)
 			return rc;
+	if (a->optimise)
+		return 0;       /* the search makes the runs */
 	if (tl_study_build(s, &err) != TL_OK) {
 		cli_error("%s", err.text);
 		return err.status == TL_ERR_NOMEM ? TL_EXIT_SOFTWARE : TL_EXIT_USAGE;
@@ -732,7 +791,8 @@ worker_main(const tl_study *s, const sweep_args *a, const sweep_inputs *in, cons
 	for (long i = w; i < npending; i += nw) {
 		char *row = NULL;
 		size_t n, done = 0;
-		run_point(s, a, in, pending[i], m, seat, &p, &row);
+		sweep_run_point(s, a, in, pending[i], tl_study_point(s, pending[i]), m, seat, &p,
+				&row);
 		if (row == NULL)
 			_exit(TL_EXIT_SOFTWARE);
 		n = strlen(row);
@@ -1002,8 +1062,8 @@ do_sweep(const sweep_args *a)
 		cli_error("out of memory");
 		return TL_EXIT_SOFTWARE;
 	}
-	if ((rc = load_inputs(a, in)) != 0 || (rc = build_study(a, in, &s)) != 0 ||
-	    (rc = format_header(&s, a, in, &header)) != 0)
+	if ((rc = sweep_load_inputs(a, in)) != 0 || (rc = sweep_build_study(a, in, &s)) != 0 ||
+	    (rc = sweep_format_header(&s, a, in, &header)) != 0)
 		goto done;
 	rows = calloc((size_t)s.nruns, sizeof *rows);
 	order = malloc((size_t)s.nruns * sizeof *order);
@@ -1116,5 +1176,7 @@ cmd_sweep(int argc, char **argv)
 		return sweep_analyse(&a);
 	if (a.accept)
 		return sweep_accept(&a);
+	if (a.optimise)
+		return sweep_optimise(&a);
 	return do_sweep(&a);
 }

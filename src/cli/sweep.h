@@ -32,6 +32,10 @@
 
 #define MAX_VARY TL_STUDY_MAX_VARS
 
+/* --optimise: its default metric and most --constraint options */
+#define SWEEP_OPT_METRIC "nic_max"
+#define SWEEP_MAX_CONSTRAINTS 16
+
 typedef struct sweep_args {
 	cli_model_opts mo;
 	const char *seat, *pulse, *ranges, *out, *resume, *analyse, *accept;
@@ -45,7 +49,43 @@ typedef struct sweep_args {
 	uint64_t seed;
 	int seed_given, base_random, nboot;
 	double rate, duration, tol, level;
+	/* --optimise[=METRIC] (sweep_optimise.c) */
+	const char *optimise;
+	const char *constraint[SWEEP_MAX_CONSTRAINTS];
+	int nconstraint;
+	long budget;
+	double step, xtol, near;
+	int design_given, n_given, jobs_given, base_given, levels_given, opt_given;
 } sweep_args;
+
+/* The files a study reads (cmd_sweep.c loads them). */
+typedef struct sweep_inputs {
+	tl_model model;
+	tl_seat seat;
+	tl_pulse pulse;
+	tl_ranges ranges;
+	char ranges_path[TL_PATH_MAX];
+	int have_ranges;
+} sweep_inputs;
+
+/* Read the model, seat, pulse and ranges file of the options: 0 or an exit status. */
+int sweep_load_inputs(const sweep_args *a, sweep_inputs *in);
+/* The values (--ranges, --vary) into s, and its runs unless it optimises. */
+int sweep_build_study(const sweep_args *a, sweep_inputs *in, tl_study *s);
+/* The header (comment lines and the column line) of s; *text malloc'ed. */
+int sweep_format_header(const tl_study *s, const sweep_args *a, const sweep_inputs *in,
+			char **text);
+/* One run's row (values x, the metrics of each torso, status), '\n' ended, malloc'ed. */
+char *sweep_format_row(long run, const tl_study *s, const double *x, const sweep_args *a,
+		       const tl_impact_metrics *m, int ok, const char *why);
+/* Run the point x as row `run` on copies m, seat, p of the inputs; *row as above (NULL: out of memory). */
+void sweep_run_point(const tl_study *s, const sweep_args *a, const sweep_inputs *in, long run,
+		     const double *x, tl_model *m, tl_seat *seat, tl_pulse *p, char **row);
+/* The shortest %.Ng (15 to 17 digits) that reads back as v. */
+void sweep_fmt_exact(double v, char *buf, size_t size);
+
+/* sweep --optimise (sweep_optimise.c): an exit status. */
+int sweep_optimise(const sweep_args *a);
 
 /*
  * With both torsos, the distance to the paper after the metrics (paper.h,

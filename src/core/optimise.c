@@ -84,13 +84,23 @@ penalised(const opt_state *s, const tl_opt_run *run)
 	return run->f / s->fs + s->mu * v;
 }
 
-/* The record's run at x, or -1. */
+/*
+ * The record's run at x, or -1.  Points within TL_OPT_SAME of each range
+ * are the same point: the start, given in file units, comes back from unit
+ * coordinates a rounding away (0.063 as 0.06299999999999999), and running
+ * it again would spend a run on nothing.
+ */
 static long
 find_run(const opt_state *s, const double *x)
 {
-	for (long k = 0; k < s->r->nruns; k++)
-		if (memcmp(s->r->run[k].x, x, (size_t)s->p->n * sizeof *x) == 0)
+	for (long k = 0; k < s->r->nruns; k++) {
+		int same = 1;
+		for (int i = 0; i < s->p->n && same; i++)
+			same = fabs(s->r->run[k].x[i] - x[i]) <=
+			       TL_OPT_SAME * (s->p->hi[i] - s->p->lo[i]);
+		if (same)
 			return k;
+	}
 	return -1;
 }
 
@@ -295,7 +305,7 @@ tl_optimise(const tl_opt_problem *p, tl_opt_result *r, tl_error *err)
 {
 	opt_state s;
 	gsl_error_handler_t *old;
-	double u[TL_OPT_MAX_VARS], x[TL_OPT_MAX_VARS], outside, step;
+	double u[TL_OPT_MAX_VARS], x[TL_OPT_MAX_VARS], step;
 	long k0;
 	int nrounds;
 
@@ -314,8 +324,10 @@ tl_optimise(const tl_opt_problem *p, tl_opt_result *r, tl_error *err)
 		u[i] = (p->x0[i] - p->lo[i]) / (p->hi[i] - p->lo[i]);
 		u[i] = u[i] < 0 ? 0 : u[i] > 1 ? 1 : u[i];
 	}
-	/* the start first: its metric is the scale, and a start that fails is an error */
-	to_x(p, u, x, &outside);
+	/* the start first, as given (clamped): its metric is the scale, and a start that
+	 * fails is an error */
+	for (int i = 0; i < p->n; i++)
+		x[i] = p->x0[i] < p->lo[i] ? p->lo[i] : p->x0[i] > p->hi[i] ? p->hi[i] : p->x0[i];
 	k0 = evaluate(&s, x, 0, p->budget);
 	if (s.st != TL_OK)
 		goto fail;

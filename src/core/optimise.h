@@ -42,7 +42,8 @@
  *
  * Runs.  Every distinct point is run once: a point the simplex revisits (a
  * clamped point outside the box projects onto one already run) is taken
- * from the record of runs.  The budget counts distinct runs; when it is
+ * from the record of runs (points within TL_OPT_SAME of each range of one
+ * run are that run).  The budget counts distinct runs; when it is
  * spent the search stops (converged = 0).  After the search, the
  * neighbourhood: the best point with each value moved by +-near of its
  * range (clamped; a move that a bound cancels is not run), a local check
@@ -59,6 +60,7 @@
 #define TL_OPT_MU_GROWTH 100.0   /* its growth per round */
 #define TL_OPT_ROUNDS 3          /* rounds with constraints (mu 1, 1e2, 1e4) */
 #define TL_OPT_STEP_SHRINK 0.2   /* each later round's simplex step, times the last */
+#define TL_OPT_SAME 1e-12        /* points closer than this share of each range are one */
 
 /*
  * One run at x (n values): the metric *f and the constrained outputs

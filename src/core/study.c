@@ -72,18 +72,19 @@ tl_rng_below(tl_rng *g, uint64_t n)
 
 /* ---- designs ------------------------------------------------------------- */
 
-static const char *const design_names[] = { "grid", "lhs", "sobol", "saltelli" };
+static const char *const design_names[] = { "grid", "lhs", "sobol", "saltelli", "optimise" };
+#define NDESIGNS 5
 
 const char *
 tl_design_name(tl_design d)
 {
-	return (unsigned)d < 4 ? design_names[d] : "?";
+	return (unsigned)d < NDESIGNS ? design_names[d] : "?";
 }
 
 int
 tl_design_parse(const char *name, tl_design *d)
 {
-	for (int i = 0; i < 4; i++)
+	for (int i = 0; i < NDESIGNS; i++)
 		if (strcmp(name, design_names[i]) == 0) {
 			*d = (tl_design)i;
 			return 0;
@@ -213,6 +214,9 @@ tl_study_build(tl_study *s, tl_error *err)
 					    TL_STUDY_MAX_VARS / 2);
 		nruns = s->n * (k + 2);
 		break;
+	case TL_DESIGN_OPTIMISE:
+		return tl_error_set(err, TL_ERR_INVALID,
+				    "optimise: the runs come from the search, not from a design");
 	}
 	s->x = malloc((size_t)nruns * (size_t)k * sizeof *s->x);
 	if (s->x == NULL)
@@ -321,7 +325,13 @@ tl_status
 tl_study_apply(const tl_study *s, long r, tl_seat *seat, tl_model *m, tl_pulse *p,
 	       tl_error *err)
 {
-	const double *x = tl_study_point(s, r);
+	return tl_study_apply_values(s, tl_study_point(s, r), seat, m, p, err);
+}
+
+tl_status
+tl_study_apply_values(const tl_study *s, const double *x, tl_seat *seat, tl_model *m,
+		      tl_pulse *p, tl_error *err)
+{
 	int pulse = 0, model = 0, in_seat = 0;
 	tl_status st;
 

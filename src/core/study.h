@@ -81,10 +81,12 @@ typedef enum tl_design {
 	TL_DESIGN_GRID,
 	TL_DESIGN_LHS,
 	TL_DESIGN_SOBOL,
-	TL_DESIGN_SALTELLI
+	TL_DESIGN_SALTELLI,
+	TL_DESIGN_OPTIMISE        /* the runs of a search (optimise.h), in the order run:
+	                             a file's design, never built (tl_study_build refuses) */
 } tl_design;
 
-/* "grid", "lhs", "sobol", "saltelli"; parse: 0 or -1 for an unknown name. */
+/* "grid", "lhs", "sobol", "saltelli", "optimise"; parse: 0 or -1 for an unknown name. */
 const char *tl_design_name(tl_design d);
 int tl_design_parse(const char *name, tl_design *d);
 
@@ -159,6 +161,9 @@ tl_status tl_study_parse_design(const char *text, tl_design_info *out, tl_error 
  */
 tl_status tl_study_apply(const tl_study *s, long r, tl_seat *seat, tl_model *m, tl_pulse *p,
 			 tl_error *err);
+/* The same with the values x[0 .. s->nvars-1] (file units) of any point. */
+tl_status tl_study_apply_values(const tl_study *s, const double *x, tl_seat *seat, tl_model *m,
+				tl_pulse *p, tl_error *err);
 
 /*
  * One rear impact as `impact --metrics` and `compare --csv` run it:
