@@ -76,8 +76,9 @@ typedef struct plot_opts {
 	int torso;                /* -1: not given (flexible for --animate) */
 	/* sweep */
 	const char *study;        /* the study file */
-	const char *metric, *value;
-	int tornado;
+	const char *metric, *value, *value2;   /* value2: a map's y (a second --value) */
+	int tornado, map, level_given;
+	double level;                           /* --level: a map's contour */
 } plot_opts;
 
 static volatile sig_atomic_t got_interrupt;
@@ -478,7 +479,10 @@ plot_sweep(const plot_opts *o)
 		cli_error("%s", err.text);
 		return st == TL_ERR_NOMEM ? TL_EXIT_SOFTWARE : TL_EXIT_DATAERR;
 	}
-	if (o->tornado)
+	if (o->map)
+		st = tl_sweepfig_map(&t, o->metric, o->value, o->value2,
+				     o->level_given ? o->level : NAN, NULL, &fig, &err);
+	else if (o->tornado)
 		st = tl_sweepfig_tornado(&t, o->metric, SWEEP_TORNADO_BOOT, 1, NULL, &fig, NULL,
 					 &err);
 	else
@@ -488,8 +492,10 @@ plot_sweep(const plot_opts *o)
 		cli_error("%s: %s", o->study, err.text);
 		return st == TL_ERR_NOMEM ? TL_EXIT_SOFTWARE : TL_EXIT_DATAERR;
 	}
-	rc = output_figure(fig, o, o->tornado ? "torsolab-sweep-tornado" : "torsolab-sweep",
-			   900, o->tornado ? 120 + 70 * fig->panel[0].nseries / 2 + 200 : 640);
+	rc = output_figure(fig, o, o->map ? "torsolab-sweep-map"
+				   : o->tornado ? "torsolab-sweep-tornado" : "torsolab-sweep",
+			   900, o->tornado ? 120 + 70 * fig->panel[0].nseries / 2 + 200
+				: o->map ? 720 : 640);
 	tl_figure_free(fig);
 	return rc;
 }
@@ -502,7 +508,7 @@ cmd_plot(int argc, char **argv)
 		OPT_SCRIPT, OPT_FORCE, OPT_SIZE, OPT_ANIMATE, OPT_FRAMES, OPT_MODE, OPT_SCALE,
 		OPT_PHASE, OPT_LOG, OPT_DATA,
 		OPT_LABELS, OPT_PANELS, OPT_FRAME_STEP, OPT_DURATION, OPT_TORSO,
-		OPT_METRIC, OPT_VALUE, OPT_TORNADO
+		OPT_METRIC, OPT_VALUE, OPT_TORNADO, OPT_MAP, OPT_LEVEL
 	};
 	static const struct option longopts[] = {
 		CLI_MODEL_LONGOPTS,
@@ -534,6 +540,8 @@ cmd_plot(int argc, char **argv)
 		{ "metric", required_argument, NULL, OPT_METRIC },
 		{ "value", required_argument, NULL, OPT_VALUE },
 		{ "tornado", no_argument, NULL, OPT_TORNADO },
+		{ "map", no_argument, NULL, OPT_MAP },
+		{ "level", required_argument, NULL, OPT_LEVEL },
 		{ "help", no_argument, NULL, 'h' },
 		{ NULL, 0, NULL, 0 }
 	};
@@ -639,8 +647,21 @@ cmd_plot(int argc, char **argv)
 						 optarg);
 			break;
 		case OPT_METRIC: o.metric = optarg; break;
-		case OPT_VALUE: o.value = optarg; break;
+		case OPT_VALUE:
+			if (o.value2)
+				return cli_usage("plot", "--value at most twice (a map's x and y)");
+			if (o.value)
+				o.value2 = optarg;
+			else
+				o.value = optarg;
+			break;
 		case OPT_TORNADO: o.tornado = 1; break;
+		case OPT_MAP: o.map = 1; break;
+		case OPT_LEVEL:
+			if (tl_parse_real(optarg, &o.level) != 0 || !isfinite(o.level))
+				return cli_usage("plot", "--level takes a number, not '%s'", optarg);
+			o.level_given = 1;
+			break;
 		default: return cli_bad_option("plot", c, argv);
 		}
 	}
@@ -669,14 +690,21 @@ cmd_plot(int argc, char **argv)
 	if ((rc = cli_frf_check_grid("plot", &o.frf, 0)) != 0)
 		return rc;
 
-	if (o.study == NULL && (o.metric || o.value || o.tornado))
-		return cli_usage("plot", "--metric, --value and --tornado apply to sweep");
+	if (o.study == NULL && (o.metric || o.value || o.tornado || o.map || o.level_given))
+		return cli_usage("plot", "--metric, --value, --tornado, --map and --level apply to "
+				 "sweep");
 	if (o.study) {
 		if (mo.model || mo.gravity >= 0 || mo.lock || mo.unlock || o.seat || o.pulse ||
 		    o.duration > 0 || o.torso >= 0 || o.ndata || o.labels_arg || o.panels_arg ||
 		    o.animate || o.modes_arg || o.phase || o.log_given)
 			return cli_usage("plot", "sweep draws a study file: only --metric, --value, "
-					 "--tornado and the output options apply");
+					 "--tornado, --map, --level and the output options apply");
+		if (o.tornado && o.map)
+			return cli_usage("plot", "choose one of --tornado and --map");
+		if (o.value2 && !o.map)
+			return cli_usage("plot", "a second --value is a map's y: it needs --map");
+		if (o.level_given && !o.map)
+			return cli_usage("plot", "--level draws a map's contour: it needs --map");
 		if (o.tornado && o.value)
 			return cli_usage("plot", "--tornado draws every value's index: --value does "
 					 "not apply");

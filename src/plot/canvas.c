@@ -735,6 +735,95 @@ equal_aspect(plot_area *a)
 	}
 }
 
+#define ZKEY_ROWS 3          /* most rows of a map's key */
+#define ZKEY_MAX 512
+
+/*
+ * A map's key: "digit: LABEL [UNIT] 0 12.1  1 12.5 ... 9 15.8 (to 16.2)",
+ * each digit followed by the low end of its tenth of the scale, wrapped
+ * into at most ZKEY_ROWS rows of width w at item boundaries.  Returns the rows.
+ */
+static int
+zmap_key(const tl_zmap *m, int w, char rows[ZKEY_ROWS][ZKEY_MAX])
+{
+	char item[TL_ZMAP_LEVELS + 2][2 * TL_FIG_TEXT_MAX + 8];
+	int nitems = 0, nrows = 0, len = 0;
+	double dz = (m->zhi - m->zlo) / TL_ZMAP_LEVELS;
+
+	snprintf(item[nitems++], sizeof item[0], "digit = %.200s%s%.40s%s from:", m->label,
+		 m->unit[0] ? " [" : "", m->unit, m->unit[0] ? "]" : "");
+	for (int k = 0; k < TL_ZMAP_LEVELS; k++)
+		snprintf(item[nitems++], sizeof item[0], "%d %.4g", k, m->zlo + k * dz);
+	snprintf(item[nitems++], sizeof item[0], "(to %.4g)", m->zhi);
+	for (int k = 0; k < ZKEY_ROWS; k++)
+		rows[k][0] = '\0';
+	for (int i = 0; i < nitems; i++) {
+		int n = text_cells(item[i]);
+		if (len > 0 && len + 2 + n > w) {
+			if (nrows + 1 >= ZKEY_ROWS)
+				break;
+			nrows++;
+			len = 0;
+		}
+		if (len > 0) {
+			strncat(rows[nrows], "  ", ZKEY_MAX - strlen(rows[nrows]) - 1);
+			len += 2;
+		}
+		strncat(rows[nrows], item[i], ZKEY_MAX - strlen(rows[nrows]) - 1);
+		len += n;
+	}
+	return nrows + 1;
+}
+
+/* The index of the grid value nearest v (v ascending, n >= 2), or -1 beyond half a step. */
+static int
+nearest_node(const double *v, int n, double x)
+{
+	double half = 0.5 * (v[n - 1] - v[0]) / (n - 1);
+	int best = 0;
+
+	for (int i = 1; i < n; i++)
+		if (fabs(v[i] - x) < fabs(v[best] - x))
+			best = i;
+	return fabs(v[best] - x) <= half * (1 + 1e-9) ? best : -1;
+}
+
+/* The map's digits into the plot area: weak cells, so the series drawn after it
+ * (a contour, an optimum) replace them where they pass. */
+static void
+draw_zmap(tl_canvas *c, const plot_area *a, const tl_zmap *m)
+{
+	if (a->xlog || a->ylog)
+		return;
+	if (m->grid) {
+		for (int row = a->row; row < a->row + a->height; row++)
+			for (int col = a->col; col < a->col + a->width; col++) {
+				/* the cell's centre, in data units (the inverse of to_dots) */
+				double u = (col - a->col) * c->dx + 0.5 * (c->dx - 1);
+				double v = (row - a->row) * c->dy + 0.5 * (c->dy - 1);
+				double x = a->xlo + u / (a->W > 1 ? a->W - 1 : 1) * (a->xhi - a->xlo);
+				double y = a->yhi - v / (a->H > 1 ? a->H - 1 : 1) * (a->yhi - a->ylo);
+				int i = nearest_node(m->x, m->nx, x), j = nearest_node(m->y, m->ny, y);
+				int k = i >= 0 && j >= 0 ? tl_zmap_level(m, m->z[(size_t)j * m->nx + i]) : -1;
+				if (k >= 0)
+					put_weak(c, col, row, (uint32_t)('0' + k),
+						 TL_ATTR_SERIES + k * TL_FIG_NCOLORS / TL_ZMAP_LEVELS);
+			}
+		return;
+	}
+	for (int q = 0; q < m->n; q++) {
+		double fu, fv;
+		int k = tl_zmap_level(m, m->z[q]);
+		if (k < 0 || to_dots(a, m->x[q], m->y[q], &fu, &fv) != 0)
+			continue;
+		int u = (int)lround(fu), v = (int)lround(fv);
+		if (u < 0 || v < 0 || u >= a->W || v >= a->H)
+			continue;
+		put_weak(c, a->col + u / c->dx, a->row + v / c->dy, (uint32_t)('0' + k),
+			 TL_ATTR_SERIES + k * TL_FIG_NCOLORS / TL_ZMAP_LEVELS);
+	}
+}
+
 #define MAX_TICKS 32
 #define LEGEND_BELOW_MIN_ROWS 8   /* rows the panels keep before a legend row is taken */
 #define PLOT_MIN_ROWS 6     /* rows of plot area worth giving up labels for */
@@ -750,6 +839,8 @@ draw_panel(tl_canvas *c, const tl_panel *p, int frame, int x0, int y0, int w, in
 	double yt[MAX_TICKS], xt[MAX_TICKS], ystep, xstep;
 	int row = y0, bottom = y0 + h;   /* rows [row, bottom) still free */
 	int lw = legend_width(p), ytw, nyt, nxt, ylw = 0, has_mlabel = 0, xtitle_merged = 0;
+	int zrows = 0;
+	char zkey[ZKEY_ROWS][ZKEY_MAX];
 	plot_area a;
 
 	if (h < 1 || w < 1)
@@ -759,6 +850,8 @@ draw_panel(tl_canvas *c, const tl_panel *p, int frame, int x0, int y0, int w, in
 	tl_axis_title(&p->y, ytitle, sizeof ytitle);
 	tl_axis_title(&p->x, xtitle, sizeof xtitle);
 	ytw = text_cells(ytitle);
+	if (p->zmap)
+		zrows = zmap_key(p->zmap, w - 1, zkey);
 	for (int k = 0; k < p->nmarkers; k++)
 		if (p->marker[k].vertical && p->marker[k].label[0])
 			has_mlabel = 1;
@@ -775,10 +868,12 @@ draw_panel(tl_canvas *c, const tl_panel *p, int frame, int x0, int y0, int w, in
 		int header_rows = (ytw || lw) ? ((ytw && lw && ytw + 2 + lw > w - 1) ? 2 : 1) : 0;
 		int xtitle_row = xtitle[0] ? 1 : 0;
 		for (;;) {
-			int plot_rows = h - title_rows - header_rows - has_mlabel - 2 - xtitle_row;
+			int plot_rows = h - title_rows - header_rows - has_mlabel - 2 - xtitle_row - zrows;
 			if (plot_rows >= PLOT_MIN_ROWS)
 				break;
-			if (has_mlabel)
+			if (zrows > 1)
+				zrows = 1;   /* the key's first row: the label and the low digits */
+			else if (has_mlabel)
 				has_mlabel = 0;
 			else if (header_rows == 2)
 				header_rows = 1;
@@ -806,6 +901,10 @@ draw_panel(tl_canvas *c, const tl_panel *p, int frame, int x0, int y0, int w, in
 		if (has_mlabel)
 			row++;   /* the marker label row */
 		bottom -= 2 + xtitle_row;   /* the x axis line, the tick labels, the x title */
+		/* a map's key under everything else of the panel */
+		for (int k = 0; k < zrows && bottom > row; k++)
+			put_text(c, x0, y0 + h - zrows + k, zkey[k], TL_ATTR_LABEL, w - 1);
+		bottom -= zrows;
 	}
 
 	a.row = row;
@@ -864,6 +963,9 @@ draw_panel(tl_canvas *c, const tl_panel *p, int frame, int x0, int y0, int w, in
 	a.W = a.width * c->dx;
 	a.H = a.height * c->dy;
 
+	/* a map first: marker lines show where it leaves cells blank, series draw over it */
+	if (p->zmap)
+		draw_zmap(c, &a, p->zmap);
 	/* marker lines (weak: series draw over them) */
 	for (int k = 0; k < p->nmarkers; k++) {
 		const tl_marker *mk = &p->marker[k];

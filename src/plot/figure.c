@@ -74,6 +74,12 @@ tl_figure_free(tl_figure *fig)
 			free(p->series[k].y);
 		}
 		free(p->series);
+		if (p->zmap) {
+			free(p->zmap->x);
+			free(p->zmap->y);
+			free(p->zmap->z);
+			free(p->zmap);
+		}
 	}
 	if (fig->frame_title) {
 		for (int f = 0; f < fig->nframes; f++)
@@ -272,6 +278,16 @@ tl_panel_range(const tl_panel *p, int yaxis, int frame, double *lo, double *hi)
 		*hi = ax->max;
 		return 0;
 	}
+	if (p->zmap && p->zmap->grid && !ax->log) {
+		/* a grid fills the frame: each node owns a cell a grid step wide */
+		const tl_zmap *m = p->zmap;
+		const double *v = yaxis ? m->y : m->x;
+		int n = yaxis ? m->ny : m->nx;
+		double half = 0.5 * (v[n - 1] - v[0]) / (n - 1);
+		*lo = v[0] - half;
+		*hi = v[n - 1] + half;
+		return 0;
+	}
 	for (int k = 0; k < p->nseries; k++) {
 		const tl_series *s = &p->series[k];
 		int f0 = 0, f1 = s->nframes;
@@ -291,6 +307,19 @@ tl_panel_range(const tl_panel *p, int yaxis, int frame, double *lo, double *hi)
 				a = v;
 			if (v > b)
 				b = v;
+		}
+	}
+	if (p->zmap && !p->zmap->grid && !ax->log) {
+		/* scattered map points count as data */
+		const tl_zmap *m = p->zmap;
+		const double *v = yaxis ? m->y : m->x;
+		for (int i = 0; i < m->n; i++) {
+			if (!isfinite(v[i]))
+				continue;
+			if (v[i] < a)
+				a = v[i];
+			if (v[i] > b)
+				b = v[i];
 		}
 	}
 	for (int k = 0; k < p->nmarkers; k++) {
@@ -414,4 +443,89 @@ tl_axis_title(const tl_axis *ax, char *buf, size_t size)
 		snprintf(buf, size, "%s [%s]", ax->label, ax->unit);
 	else
 		snprintf(buf, size, "%s", ax->label);
+}
+
+int
+tl_zmap_level(const tl_zmap *m, double z)
+{
+	int k;
+
+	if (!isfinite(z))
+		return -1;
+	k = (int)floor((z - m->zlo) / (m->zhi - m->zlo) * TL_ZMAP_LEVELS);
+	return k < 0 ? 0 : k >= TL_ZMAP_LEVELS ? TL_ZMAP_LEVELS - 1 : k;
+}
+
+tl_zmap *
+tl_panel_set_zmap(tl_panel *p, int grid, const double *x, int nx, const double *y, int ny,
+		  const double *z, const char *label, const char *unit, tl_error *err)
+{
+	int n = grid ? nx * ny : nx;
+	int ncx = grid ? nx : n, ncy = grid ? ny : n;
+	double lo = INFINITY, hi = -INFINITY;
+	tl_zmap *m;
+
+	if (grid) {
+		if (nx < 2 || ny < 2) {
+			tl_error_set(err, TL_ERR_INVALID, "a grid map needs 2 values of each axis");
+			return NULL;
+		}
+		for (int i = 1; i < nx; i++)
+			if (!(x[i] > x[i - 1])) {
+				tl_error_set(err, TL_ERR_INVALID, "a grid map's x is not ascending");
+				return NULL;
+			}
+		for (int j = 1; j < ny; j++)
+			if (!(y[j] > y[j - 1])) {
+				tl_error_set(err, TL_ERR_INVALID, "a grid map's y is not ascending");
+				return NULL;
+			}
+	}
+	for (int k = 0; k < n; k++)
+		if (isfinite(z[k]) && (grid || (isfinite(x[k]) && isfinite(y[k])))) {
+			if (z[k] < lo)
+				lo = z[k];
+			if (z[k] > hi)
+				hi = z[k];
+		}
+	if (!(lo <= hi)) {
+		tl_error_set(err, TL_ERR_INVALID, "a map with no value");
+		return NULL;
+	}
+	if (!(lo < hi)) {
+		double d = fabs(lo) > 0 ? 0.01 * fabs(lo) : 1;
+		lo -= d;
+		hi += d;
+	}
+	m = calloc(1, sizeof *m);
+	if (m == NULL || (m->x = malloc((size_t)ncx * sizeof *m->x)) == NULL ||
+	    (m->y = malloc((size_t)ncy * sizeof *m->y)) == NULL ||
+	    (m->z = malloc((size_t)n * sizeof *m->z)) == NULL) {
+		if (m) {
+			free(m->x);
+			free(m->y);
+		}
+		free(m);
+		tl_error_set(err, TL_ERR_NOMEM, "out of memory");
+		return NULL;
+	}
+	memcpy(m->x, x, (size_t)ncx * sizeof *x);
+	memcpy(m->y, y, (size_t)ncy * sizeof *y);
+	memcpy(m->z, z, (size_t)n * sizeof *z);
+	m->grid = grid;
+	m->nx = grid ? nx : 0;
+	m->ny = grid ? ny : 0;
+	m->n = n;
+	m->zlo = lo;
+	m->zhi = hi;
+	tl_fig_text(m->label, label);
+	tl_fig_text(m->unit, unit);
+	if (p->zmap) {
+		free(p->zmap->x);
+		free(p->zmap->y);
+		free(p->zmap->z);
+		free(p->zmap);
+	}
+	p->zmap = m;
+	return m;
 }

@@ -82,6 +82,31 @@ typedef enum tl_legend_pos {
 	TL_LEGEND_BELOW                /* at the bottom of the figure, outside the panels */
 } tl_legend_pos;
 
+/*
+ * A map of a quantity z over the panel's x and y (a metric over two varied
+ * values): a grid (z at every pair of nx x values and ny y values, each in
+ * ascending order, equally spaced; z[j nx + i] at (x[i], y[j]); NaN where
+ * there is none) or scattered points (n of them, z[k] at (x[k], y[k])).
+ * The renderers colour it on one scale from zlo to zhi: gnuplot as an image
+ * (grid) or points coloured by a palette, with a colour box; the text
+ * renderer as one digit per cell, 0 for the lowest tenth of the scale to 9
+ * for the highest (TL_ZMAP_LEVELS), with a key row of the digits' values.
+ * Contours, optima and such are ordinary series and markers drawn over it.
+ * A panel's grid map widens the autoscaled ranges by half a grid step, so
+ * every node's cell is whole.
+ */
+#define TL_ZMAP_LEVELS 10
+
+typedef struct tl_zmap {
+	int grid;                     /* 1: a grid; 0: scattered points */
+	int nx, ny;                   /* grid: values of x and of y */
+	int n;                        /* points (grid: nx ny) */
+	double *x, *y, *z;            /* owned: grid x nx, y ny, z nx ny; points n each */
+	double zlo, zhi;              /* the scale: the finite z's extent (zlo < zhi) */
+	char label[TL_FIG_TEXT_MAX];  /* what z is ("flexible.nic_max") */
+	char unit[TL_FIG_TEXT_MAX];
+} tl_zmap;
+
 typedef struct tl_panel {
 	char title[TL_FIG_TEXT_MAX];
 	tl_axis x, y;
@@ -92,6 +117,7 @@ typedef struct tl_panel {
 	tl_series *series;            /* owned, nseries used */
 	int nmarkers;
 	tl_marker marker[TL_FIG_MAX_MARKERS];
+	tl_zmap *zmap;                /* owned; NULL: none */
 } tl_panel;
 
 typedef struct tl_figure {
@@ -134,6 +160,20 @@ void tl_axis_range(tl_axis *ax, double min, double max);
  */
 tl_series *tl_panel_add_series(tl_panel *p, const char *label, const double *x,
 			       const double *y, int n, int nframes, tl_error *err);
+
+/*
+ * Give the panel a map (replacing one it had): grid (x nx values, y ny
+ * values, z nx ny) or points (x, y, z n each), copied in; the scale is the
+ * finite z's extent (widened around a single value).  Errors: TL_ERR_INVALID
+ * for no finite z, a grid whose x or y is not ascending, fewer than 2
+ * values of each; TL_ERR_NOMEM.
+ */
+tl_zmap *tl_panel_set_zmap(tl_panel *p, int grid, const double *x, int nx, const double *y,
+			   int ny, const double *z, const char *label, const char *unit,
+			   tl_error *err);
+
+/* The digit level 0 .. TL_ZMAP_LEVELS-1 of z on the map's scale, or -1 for NaN. */
+int tl_zmap_level(const tl_zmap *m, double z);
 
 /* Append a marker line; returns it, or NULL (err: RANGE) when full. */
 tl_marker *tl_panel_add_marker(tl_panel *p, int vertical, double value, const char *label,

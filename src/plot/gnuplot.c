@@ -228,7 +228,14 @@ key_position(tl_legend_pos pos)
 typedef struct block_map {
 	int *base;     /* per series in panel order */
 	int *empty;    /* 1: the series has no point in any frame */
+	int zblock[TL_FIG_MAX_PANELS];   /* each panel's map block, -1: none */
 } block_map;
+
+/* The map's colours: viridis (van der Walt & Smith 2015) at five stops, readable in grey. */
+#define GP_ZMAP_PALETTE \
+	"set palette defined (0 '#440154', 0.25 '#3B528B', 0.5 '#21908C', 0.75 '#5DC963', " \
+	"1 '#FDE725')\n"
+#define GP_ZMAP_RMARGIN 16   /* characters right of a map: its colour box and label */
 
 static int
 series_has_points(const tl_series *s)
@@ -305,7 +312,7 @@ write_hlabel_place(tl_strbuf *b, const tl_panel *p, const tl_marker *mk)
 
 static void
 write_panel(tl_strbuf *b, const tl_figure *fig, int i, const int *base, const int *empty,
-	    const char *name, int animated)
+	    int zblock, const char *name, int animated)
 {
 	const tl_panel *p = &fig->panel[i];
 	char title[2 * TL_FIG_TEXT_MAX + 4];
@@ -409,11 +416,34 @@ write_panel(tl_strbuf *b, const tl_figure *fig, int i, const int *base, const in
 				write_hlabel_place(b, p, mk);
 		}
 	}
+	if (p->zmap && zblock >= 0) {
+		char cb[2 * TL_FIG_TEXT_MAX + 4];
+		snprintf(cb, sizeof cb, "%s%s%s%s", p->zmap->label, p->zmap->unit[0] ? " [" : "",
+			 p->zmap->unit, p->zmap->unit[0] ? "]" : "");
+		tl_strbuf_addf(b, GP_ZMAP_PALETTE);
+		tl_strbuf_addf(b, "set cbrange [%.10g:%.10g]\nset colorbox\nset cblabel ",
+			       p->zmap->zlo, p->zmap->zhi);
+		add_quoted(b, cb);
+		tl_strbuf_addf(b, "\nset rmargin %d\n", GP_ZMAP_RMARGIN);
+		if (!p->x.fixed && !animated) {
+			double lo, hi;
+			/* the grid's cells fill the frame (tl_panel_range): no autoscale widening */
+			tl_panel_range(p, 0, -1, &lo, &hi);
+			write_range(b, "x", lo, hi);
+			tl_panel_range(p, 1, -1, &lo, &hi);
+			write_range(b, "y", lo, hi);
+		}
+	}
 	if (i == 0 && fig->note[0] && fig->npanels == 1) {
 		/* a single panel has no multiplot title line for the note: a screen label */
 		tl_strbuf_addf(b, "set label ");
 		add_quoted(b, fig->note);
 		tl_strbuf_addf(b, " at screen 0.01, screen 0.02 left front font ',8'\n");
+	}
+	if (p->zmap && zblock >= 0) {
+		tl_strbuf_addf(b, "plot '%s.dat' index %d using 1:2:3 %s notitle", name, zblock,
+			       p->zmap->grid ? "with image" : "with points pt 7 ps 1.3 lc palette");
+		any = 1;
 	}
 	for (int k = 0; k < p->nseries; k++) {
 		const tl_series *s = &p->series[k];
@@ -428,6 +458,9 @@ write_panel(tl_strbuf *b, const tl_figure *fig, int i, const int *base, const in
 		else
 			tl_strbuf_addf(b, "'%s.dat' index %d ", name, base[k]);
 		tl_strbuf_addf(b, "using 1:2 with %s ls %d dt %d ", with, ls, (s->dash & 3) + 1);
+		/* over a map, points are rings: the map's colour shows inside them */
+		if (p->zmap && s->style != TL_STYLE_LINES)
+			tl_strbuf_addf(b, "pt 6 ps 2.5 lw 2.5 ");
 		if (s->label[0]) {
 			tl_strbuf_addf(b, "title ");
 			add_quoted(b, s->label);
@@ -549,7 +582,7 @@ build_script(const tl_figure *fig, const tl_gp_opts *o, const char *name, const 
 	}
 	tl_strbuf_addf(b, "\n");
 	for (int i = 0; i < fig->npanels; i++) {
-		write_panel(b, fig, i, bm->base + si, bm->empty + si, name, animated);
+		write_panel(b, fig, i, bm->base + si, bm->empty + si, bm->zblock[i], name, animated);
 		si += fig->panel[i].nseries;
 	}
 	tl_strbuf_addf(b, "unset multiplot\n");
@@ -609,6 +642,36 @@ build_data(const tl_figure *fig, block_map *bm, tl_strbuf *b)
 				block++;
 			}
 		}
+		bm->zblock[i] = -1;
+		if (p->zmap) {
+			const tl_zmap *m = p->zmap;
+			bm->zblock[i] = block;
+			tl_strbuf_addf(b, "# block %d: panel %d, map x y z (%s)\n", block, i + 1,
+				       m->grid ? "grid, one row of x per y" : "points");
+			if (m->grid) {
+				for (int j = 0; j < m->ny; j++) {
+					for (int q = 0; q < m->nx; q++) {
+						double z = m->z[(size_t)j * m->nx + q];
+						if (isfinite(z))
+							tl_strbuf_addf(b, "%.10g %.10g %.10g\n", m->x[q], m->y[j], z);
+						else
+							tl_strbuf_addf(b, "%.10g %.10g NaN\n", m->x[q], m->y[j]);
+					}
+					tl_strbuf_addf(b, "\n");
+				}
+			} else {
+				int lines = 0;
+				for (int q = 0; q < m->n; q++)
+					if (isfinite(m->x[q]) && isfinite(m->y[q]) && isfinite(m->z[q])) {
+						tl_strbuf_addf(b, "%.10g %.10g %.10g\n", m->x[q], m->y[q], m->z[q]);
+						lines++;
+					}
+				if (lines == 0)
+					tl_strbuf_addf(b, "NaN NaN NaN\n");
+			}
+			tl_strbuf_addf(b, "\n\n");
+			block++;
+		}
 	}
 	return b->failed ? TL_ERR_NOMEM : TL_OK;
 }
@@ -644,9 +707,10 @@ tl_gp_write(const tl_figure *fig, const tl_gp_opts *o, const char *dir, const ch
 {
 	char spath[TL_GP_PATH_MAX], dpath[TL_GP_PATH_MAX];
 	tl_strbuf script = { 0 }, data = { 0 };
-	block_map bm = { NULL, NULL };
+	block_map bm;
 	tl_status st;
 
+	memset(&bm, 0, sizeof bm);
 	st = tl_figure_check(fig, err);
 	if (st != TL_OK)
 		return st;

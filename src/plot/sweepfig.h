@@ -35,6 +35,7 @@ typedef struct tl_sweep_table {
 	long *run;                /* nrows run numbers */
 	double *val;              /* nrows x ncols, NaN where empty or not a number */
 	signed char *ok;          /* nrows: 1 status ok, 0 not */
+	long optimum;             /* "# optimum: run N" of sweep --optimise; -1: none */
 	char *namebuf;
 } tl_sweep_table;
 
@@ -80,5 +81,28 @@ tl_status tl_sweepfig_scatter(const tl_sweep_table *t, const char *metric, const
 tl_status tl_sweepfig_tornado(const tl_sweep_table *t, const char *metric, int nboot,
 			      uint64_t seed, const char *title, tl_figure **out,
 			      tl_sobol_index *ix, tl_error *err);
+
+/*
+ * A metric over two varied values (xvalue, yvalue; NULL: the first and the
+ * second varied value): one panel with a map (figure.h, tl_zmap) of the
+ * metric's column (as the tornado chooses it: with both torsos the
+ * flexible one unless metric names a column).  A grid study gives a grid
+ * map, one node per pair of levels; when the grid varies more than these
+ * two values, a node's value is the mean over the runs at it (the note
+ * says over how many).  Other designs give their runs as scattered points.
+ * Runs that failed, or have no number, are left out (a grid node without a
+ * run stays empty).  The level: a contour (marching squares on the grid's
+ * cells, linear along their edges, a saddle decided by the cell's mean) at
+ * `level`, or with level NaN at the paper's figure for the column where it
+ * has one (the C1-T1 maxima; 0, the paper itself, on the paper.*_points
+ * and *_mm columns), as a dashed series; scattered points get no contour
+ * (the note gives the level and how many runs are at or below it).  A study
+ * of sweep --optimise marks its optimum's run as a point series.
+ * Errors: TL_ERR_INVALID for fewer than two varied values, the same value
+ * twice, an unknown value or metric, nothing to draw; TL_ERR_NOMEM.
+ */
+tl_status tl_sweepfig_map(const tl_sweep_table *t, const char *metric, const char *xvalue,
+			  const char *yvalue, double level, const char *title, tl_figure **out,
+			  tl_error *err);
 
 #endif
