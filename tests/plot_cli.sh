@@ -201,5 +201,46 @@ for v in backset friction; do
 		fail "tornado: $v's ST is not sweep --analyse's $st: $(grep "$v ST" out.txt)"
 done
 
+# ---- plot sweep --map: a metric over two values of a grid ----
+expect 0 "grid sweep of two values" -- "$TORSOLAB" sweep --vary backset --vary friction \
+	--levels 3 -j 1 -o map.csv
+expect 0 "plot sweep --map --ascii" -- "$TORSOLAB" plot sweep map.csv --map --ascii --width 80 \
+	--height 24
+ok; grep -q 'digit = flexible.t1_ax_sled_peak \[m/s^2\] from:  0 ' out.txt ||
+	fail "map: no key row: $(cat out.txt)"
+ok; grep -q 'backset \[m\]' out.txt && grep -q '^friction' out.txt || fail "map: axis titles"
+ok; [ "$(awk 'length($0) > 80' out.txt | wc -l)" -eq 0 ] || fail "map: a row beyond 80 columns"
+ok; grep -q 'grid 3 x 3' out.txt || fail "map: the note names the grid"
+# 3 x 3 nodes over about 74 x 14 cells: every row of the plot is digits
+ok; [ "$(grep -c '^ *[0-9.]*[|+][0-9]\{20,\}' out.txt)" -ge 10 ] || fail "map: rows of digits: $(cat out.txt)"
+# the script: an image over the grid, its numbers the file's; the contour at the paper's 77 mm
+expect 0 "plot sweep --map --script" -- "$TORSOLAB" plot sweep map.csv --map \
+	--metric c1_t1_dx_sled_max --level 25 --script mapscr
+ok; grep -q "index [0-9]* using 1:2:3 with image notitle" mapscr/torsolab-sweep-map.gp ||
+	fail "map script: no image"
+ok; grep -q "^set cblabel 'flexible.c1_t1_dx_sled_max \[mm\]'" mapscr/torsolab-sweep-map.gp ||
+	fail "map script: the colour box label"
+ok; grep -q "title 'level 25 mm'" mapscr/torsolab-sweep-map.gp || fail "map script: the level's contour"
+ok; awk -F, '
+	FNR == NR { if ($0 !~ /^#/ && $1 == "run") { for (i = 1; i <= NF; i++) c[$i] = i; next }
+		    if ($0 !~ /^#/) z[sprintf("%.10g %.10g", $c["backset"], $c["friction"])] = \
+				$c["flexible.c1_t1_dx_sled_max"]
+		    next }
+	/^# block .*map/ { on = 1; next }
+	/^# block/ { on = 0 }
+	on && NF == 1 && $0 != "" { split($0, v, " "); k = sprintf("%.10g %.10g", v[1], v[2]); n++
+		if (!(k in z) || v[3] - z[k] > 1e-6 || z[k] - v[3] > 1e-6) { print "node " $0; bad = 1 } }
+	END { if (n != 9) { print n " nodes"; bad = 1 } exit bad }
+	' map.csv mapscr/torsolab-sweep-map.dat > cmp.txt || fail "map data: $(cat cmp.txt)"
+expect 65 "a map of a one-value study" -- "$TORSOLAB" plot sweep study.csv --map
+ok; grep -q "two or more values" err.txt || fail "one-value map: $(cat err.txt)"
+expect 2 "--map with --tornado" -- "$TORSOLAB" plot sweep map.csv --map --tornado
+expect 2 "--level without --map" -- "$TORSOLAB" plot sweep map.csv --level 3
+expect 2 "two --value without --map" -- "$TORSOLAB" plot sweep map.csv --value backset \
+	--value friction
+expect 2 "three --value" -- "$TORSOLAB" plot sweep map.csv --map --value backset \
+	--value friction --value backset
+expect 2 "--level not a number" -- "$TORSOLAB" plot sweep map.csv --map --level x
+
 echo "plot_cli.sh: $checks checks, $fails failed"
 [ "$fails" -eq 0 ]

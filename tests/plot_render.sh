@@ -120,6 +120,14 @@ for k in 1 2 3 4 5 6; do
 	ok; [ -e "$work/PWNED$k" ] && fail "hostile text ran: PWNED$k was created"
 done
 
+# plot sweep --map: a grid's image and a scattered design's points, each with a colour box
+"$TORSOLAB" sweep --vary backset --vary friction --levels 3 -j 1 -o map.csv 2> /dev/null
+run "sweep map png" "$TORSOLAB" plot sweep map.csv --map --level 90 -o map.png
+png_is map.png 900 720
+"$TORSOLAB" sweep --design lhs -n 6 --vary backset --vary friction -j 1 -o lhs.csv 2> /dev/null
+run "sweep scattered map svg" "$TORSOLAB" plot sweep lhs.csv --map -o lhs.svg --size 700x500
+svg_is lhs.svg 700 500
+
 ok; [ -z "$(ls -A tmp)" ] || fail "temporary files left: $(ls -A tmp)"
 echo "plot_render.sh: $checks checks, $fails failed"
 [ "$fails" -eq 0 ]

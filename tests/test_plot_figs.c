@@ -10,6 +10,7 @@
 #include "plot/impactfig.h"
 #include "plot/linfig.h"
 #include "plot/sweepfig.h"
+#include "plot/canvas.h"
 #include "core/datapath.h"
 #include "core/fileio.h"
 #include "check.h"
@@ -629,6 +630,191 @@ test_sweep_tornado(void)
 	unlink(path);
 }
 
+/*
+ * The map of z = 3 a + 2 b over a grid of a in {0, 1, 2, 3} and b in {0, 10, 20}
+ * (run 11, a = 3, b = 20, failed): every node's value, the empty node, the
+ * digits the text renderer draws at the nodes, the key; the contour at
+ * z = 20 lies on the line 3 a + 2 b = 20 (marching squares is exact for a
+ * linear z); a scattered design's points and an optimum marked.
+ */
+static void
+write_map_study(const char *path, const char *design, const char *extra, int fail_last)
+{
+	FILE *fp = fopen(path, "w");
+	int r = 0;
+
+	if (fp == NULL)
+		return;
+	fprintf(fp, "# torsolab sweep\n# design: %s\n%s"
+		"# value a: seat [x] a from 0 to 3 m\n# value b: seat [x] b from 0 to 20 deg\n"
+		"# metric units: y mm; failed runs ...\nrun,a,b,flexible.y,status\n", design, extra);
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 3; j++, r++) {
+			double a = i, b = 10 * j;
+			/* an lhs-like file: the same points, moved off the grid a little */
+			if (strncmp(design, "lhs", 3) == 0)
+				a += 0.25, b += 2.5;
+			if (fail_last && r == 11)
+				fprintf(fp, "%d,%.17g,%.17g,,diverged\n", r, a, b);
+			else
+				fprintf(fp, "%d,%.17g,%.17g,%.17g,ok\n", r, a, b, 3 * a + 2 * b);
+		}
+	fclose(fp);
+}
+
+static void
+test_sweep_map(void)
+{
+	const char *path = "test-plot-figs-map.csv";
+	tl_study_file f;
+	tl_sweep_table t;
+	tl_figure *fig = NULL;
+	tl_error err;
+	tl_canvas *cv;
+
+	write_map_study(path, "grid n=12 values=2 runs=12 seed=1", "", 1);
+	CHECK(tl_study_file_read(path, &f, &err) == TL_OK, "map study: %s", err.text);
+	CHECK(tl_sweep_table_read(&f, &t, &err) == TL_OK, "map table: %s", err.text);
+	tl_study_file_done(&f);
+	CHECK(t.optimum == -1, "no optimum line: %ld", t.optimum);
+	CHECK(tl_sweepfig_map(&t, "y", NULL, NULL, NAN, NULL, &fig, &err) == TL_OK, "map: %s",
+	      err.text);
+	if (fig) {
+		const tl_panel *p = &fig->panel[0];
+		const tl_zmap *m = p->zmap;
+		CHECK(m && m->grid && m->nx == 4 && m->ny == 3, "a 4 x 3 grid map");
+		CHECK(strcmp(p->x.label, "a") == 0 && strcmp(p->y.label, "b") == 0 &&
+		      strcmp(p->y.unit, "deg") == 0, "axes '%s' '%s' [%s]", p->x.label, p->y.label,
+		      p->y.unit);
+		CHECK(p->nseries == 0, "no level for a column without a paper figure (%d series)",
+		      p->nseries);
+		CHECK(strstr(fig->note, "grid 4 x 3") && strstr(fig->note, "1 failed"), "note '%s'",
+		      fig->note);
+		if (m && m->grid && m->nx == 4 && m->ny == 3) {
+			for (int j = 0; j < 3; j++)
+				for (int i = 0; i < 4; i++) {
+					double z = m->z[j * 4 + i];
+					if (i == 3 && j == 2)
+						CHECK(isnan(z), "the failed node is empty");
+					else
+						CHECK(z == 3.0 * i + 20.0 * j, "node %d,%d: %g", i, j, z);
+				}
+			/* the failed node (3, 20) = 49 is left out: the top is (2, 20) = 46 */
+			CHECK(m->zlo == 0 && m->zhi == 46, "scale %g to %g", m->zlo, m->zhi);
+			CHECK(tl_zmap_level(m, 0) == 0 && tl_zmap_level(m, 46) == 9 &&
+			      tl_zmap_level(m, 23.1) == 5 && tl_zmap_level(m, NAN) == -1, "levels");
+			{
+				double lo, hi;
+				tl_panel_range(p, 0, -1, &lo, &hi);
+				CHECK(lo == -0.5 && hi == 3.5, "x range a half step beyond: %g %g", lo, hi);
+			}
+		}
+		/* the text map: each node's digit in its cell, the failed node blank, the key */
+		cv = tl_canvas_alloc(80, 24);
+		if (cv && m && tl_canvas_draw(cv, fig, 0, TL_TEXT_ASCII, &err) == TL_OK) {
+			char row[256];
+			int key = 0;
+			for (int j = 0; j < 3; j++)
+				for (int i = 0; i < 4; i++) {
+					int col, rw;
+					const char *c;
+					char want[2] = { 0, 0 };
+					CHECK(tl_canvas_map(cv, 0, i, 10.0 * j, &col, &rw) == 0, "node %d,%d drawn",
+					      i, j);
+					c = tl_canvas_cell(cv, col, rw, NULL);
+					want[0] = (char)('0' + tl_zmap_level(m, 3.0 * i + 20.0 * j));
+					if (i == 3 && j == 2)
+						CHECK(strcmp(c, " ") == 0, "the empty node is blank: '%s'", c);
+					else
+						CHECK(strcmp(c, want) == 0, "node %d,%d: '%s', want '%s'", i, j, c,
+						      want);
+				}
+			for (int r = 0; r < 24; r++) {
+				tl_canvas_row(cv, r, row, sizeof row);
+				key |= strstr(row, "digit = flexible.y [mm] from:  0 0  1 4.6  2 9.2") != NULL;
+				CHECK(strlen(row) <= 80, "row %d within 80 columns", r);
+			}
+			CHECK(key, "the key row");
+		}
+		tl_canvas_free(cv);
+	}
+	tl_figure_free(fig);
+	fig = NULL;
+
+	/* a contour at 20: on 3 a + 2 b = 20, dashed, in the legend */
+	CHECK(tl_sweepfig_map(&t, "flexible.y", "a", "b", 20, NULL, &fig, &err) == TL_OK,
+	      "map with a level: %s", err.text);
+	if (fig) {
+		const tl_panel *p = &fig->panel[0];
+		CHECK(p->nseries == 1 && strcmp(p->series[0].label, "level 20 mm") == 0,
+		      "the contour series '%s'", p->nseries ? p->series[0].label : "");
+		if (p->nseries == 1) {
+			int npts = 0;
+			for (int k = 0; k < p->series[0].n; k++) {
+				double x = p->series[0].x[k], y = p->series[0].y[k];
+				if (isnan(x))
+					continue;
+				npts++;
+				CHECK_ABS("contour on 3a + 2b = 20", 3 * x + 2 * y, 20, 1e-12);
+			}
+			/* it crosses the cells between b = 0 and 20 with a from 0 to 2 */
+			CHECK(npts >= 4, "%d contour points", npts);
+		}
+	}
+	tl_figure_free(fig);
+	fig = NULL;
+	/* b against a: the axes swap */
+	CHECK(tl_sweepfig_map(&t, "y", "b", "a", NAN, NULL, &fig, &err) == TL_OK &&
+	      strcmp(fig->panel[0].x.label, "b") == 0 && fig->panel[0].zmap->nx == 3,
+	      "the values in the order given");
+	tl_figure_free(fig);
+	fig = NULL;
+	CHECK(tl_sweepfig_map(&t, "y", "a", "a", NAN, NULL, &fig, &err) == TL_ERR_INVALID,
+	      "a value against itself");
+	CHECK(tl_sweepfig_map(&t, "y", "c", NULL, NAN, NULL, &fig, &err) == TL_ERR_INVALID &&
+	      strstr(err.text, "a, b"), "an unknown value: %s", err.text);
+	CHECK(tl_sweepfig_map(&t, "nope", NULL, NULL, NAN, NULL, &fig, &err) == TL_ERR_INVALID,
+	      "an unknown metric");
+	tl_sweep_table_done(&t);
+
+	/* scattered: the same function off the grid, the optimum marked */
+	write_map_study(path, "lhs n=12 values=2 runs=12 seed=1", "# optimum: run 4\n", 0);
+	CHECK(tl_study_file_read(path, &f, &err) == TL_OK, "lhs map study: %s", err.text);
+	CHECK(tl_sweep_table_read(&f, &t, &err) == TL_OK, "lhs map table: %s", err.text);
+	tl_study_file_done(&f);
+	CHECK(t.optimum == 4, "the optimum line: %ld", t.optimum);
+	CHECK(tl_sweepfig_map(&t, "y", NULL, NULL, 20, NULL, &fig, &err) == TL_OK, "lhs map: %s",
+	      err.text);
+	if (fig) {
+		const tl_panel *p = &fig->panel[0];
+		const tl_zmap *m = p->zmap;
+		CHECK(m && !m->grid && m->n == 12, "12 scattered points");
+		for (int k = 0; m && k < m->n; k++)
+			CHECK(m->z[k] == 3 * m->x[k] + 2 * m->y[k], "point %d", k);
+		/* run 4: a = 1.25, b = 12.5 */
+		CHECK(p->nseries == 1 && p->series[0].n == 1 && p->series[0].x[0] == 1.25 &&
+		      p->series[0].y[0] == 12.5 && strcmp(p->series[0].label, "optimum (run 4)") == 0,
+		      "the optimum's point");
+		/* z <= 20: (0.25, 2.5) 5.75, (0.25, 12.5) 25.75 no, (1.25, 2.5) 8.75,
+		 * (2.25, 2.5) 11.75, (3.25, 2.5) 14.75: 4 of 12 */
+		CHECK(strstr(fig->note, "level 20 mm: 4 of 12 runs at or below it") &&
+		      strstr(fig->note, "12 runs (lhs design)"), "note '%s'", fig->note);
+	}
+	tl_figure_free(fig);
+	tl_sweep_table_done(&t);
+
+	/* one value is no map */
+	write_text(path, "# design: grid n=2 values=1 runs=2 seed=1\nrun,a,flexible.y,status\n"
+		   "0,0,1,ok\n1,1,2,ok\n");
+	CHECK(tl_study_file_read(path, &f, &err) == TL_OK && tl_sweep_table_read(&f, &t, &err) ==
+	      TL_OK, "one-value study: %s", err.text);
+	tl_study_file_done(&f);
+	CHECK(tl_sweepfig_map(&t, "y", NULL, NULL, NAN, NULL, &fig, &err) == TL_ERR_INVALID &&
+	      strstr(err.text, "two or more values"), "one value: %s", err.text);
+	tl_sweep_table_done(&t);
+	unlink(path);
+}
+
 int
 main(void)
 {
@@ -643,5 +829,6 @@ main(void)
 	test_csv();
 	test_sweep_scatter();
 	test_sweep_tornado();
+	test_sweep_map();
 	return check_done("test_plot_figs");
 }
