@@ -89,8 +89,14 @@ const cli_command cli_commands[] = {
 	  "          --panels P,...  14a 14b 14c 15a 15b 15c (default: all six)\n"
 	  "          --frame-step MS  time between stick-figure frames (default 5 ms)\n"
 	  "  sweep:  --metric NAME  the metric (default t1_ax_sled_peak; or a column's name)\n"
-	  "          --value NAME   the varied value on the x axis (default: the first)\n"
+	  "          --value NAME   the varied value on the x axis (default: the first); with\n"
+	  "                       --map give it twice: x, then y (default: the first two)\n"
 	  "          --tornado    the total Sobol indices of the metric (a Saltelli study)\n"
+	  "          --map        the metric over two varied values: a grid study's map (text:\n"
+	  "                       a digit 0-9 per cell, the key below), other designs' runs\n"
+	  "                       as points coloured by the metric; an optimum marked\n"
+	  "          --level V    the map's contour at V (default: the paper's figure where the\n"
+	  "                       metric has one, such as the C1-T1 maxima)\n"
 	  "  -m, --model FILE, --gravity-stiffness on|off, --lock J,..., --unlock J,...  as for modes\n"
 	  "  (environment: TORSOLAB_GNUPLOT names the gnuplot program; default gnuplot in PATH)\n" },
 	{ "keys", cmd_keys, "keys [--man]",
@@ -179,7 +185,10 @@ const cli_command cli_commands[] = {
 	  "[-o FILE [--force] | --resume FILE] [--rate HZ] [--duration MS] [--tol TOL] | "
 	  "sweep --merge FILE... [-o FILE [--force]] | "
 	  "sweep --analyse FILE [--bootstrap B] [--seed S] [--level P] | "
-	  "sweep --accept FILE [--abc-points P] [--abc-mm M] [--bins N]",
+	  "sweep --accept FILE [--abc-points P] [--abc-mm M] [--bins N] | "
+	  "sweep --optimise[=METRIC] [--constraint 'NAME<=V'|'NAME>=V']... [--budget N] "
+	  "[--step F] [--xtol F] [--near F] [--vary NAME[=LOW:HIGH]]... [--ranges[=FILE]] "
+	  "[-o FILE [--force]]",
 	  "a study of the rear impact over seat, model and pulse values, on every core",
 	  "  -m MODEL, -s SEAT, -p PULSE  as for impact\n"
 	  "      --torso T        flexible (default), rigid, or both (each row runs both)\n"
@@ -215,10 +224,22 @@ const cli_command cli_commands[] = {
 	  "                       slope within --abc-points P (10) points, C1-T1 within\n"
 	  "                       --abc-mm M (15) mm), each value's accepted distribution\n"
 	  "                       beside its range, --bins N (10) histograms, the closest runs\n"
+	  "      --optimise[=METRIC]  minimise METRIC (default nic_max; a metric or a column\n"
+	  "                       such as rigid.nic_max) over the --vary/--ranges values in\n"
+	  "                       their ranges from the files' values, by Nelder-Mead (GSL),\n"
+	  "                       one run after another; reports the optimum, the constraints\n"
+	  "                       and each value moved by --near; -o: the CSV of every run\n"
+	  "      --constraint C   NAME<=V or NAME>=V on another metric (repeat; exterior\n"
+	  "                       penalty, the answer the best run that meets them all)\n"
+	  "      --budget N       most runs of the search (default 200)\n"
+	  "      --step F         first simplex step, a share of each range (default 0.1)\n"
+	  "      --xtol F         stop when the simplex is smaller (share of range; 0.001)\n"
+	  "      --near F         the neighbourhood's move, share of range (0.02; 0: none)\n"
 	  "      --rate HZ, --duration MS, --tol TOL  as for impact\n"
 	  "  (one CSV row per run: run, the values, every metric impact reports, per torso,\n"
 	  "  with both torsos the paper.* distance columns, status ok or the failure;\n"
-	  "  interrupted: the finished rows, exit status 130)\n" },
+	  "  interrupted: the finished rows, exit status 130; --optimise: 1 when no run met\n"
+	  "  every constraint, 65 when the start failed)\n" },
 	{ "help", cmd_help, "help [SUBCOMMAND]", "describe the subcommands or one of them", "" },
 };
 const size_t cli_ncommands = sizeof cli_commands / sizeof cli_commands[0];
