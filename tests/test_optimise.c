@@ -21,7 +21,7 @@ typedef struct ctx {
 	long fail_at_call;       /* the call that returns an error (0: none) */
 } ctx;
 
-enum { ROSENBROCK, KKT, CORNER, HOLE, START_FAILS };
+enum { ROSENBROCK, KKT, CORNER, HOLE, START_FAILS, PLATEAU };
 
 static tl_status
 fn(void *vc, const double *x, double *f, double *c, int *ok, tl_error *err)
@@ -52,6 +52,11 @@ fn(void *vc, const double *x, double *f, double *c, int *ok, tl_error *err)
 	case START_FAILS:
 		*ok = x[0] > 0.5;
 		*f = x[0];
+		break;
+	case PLATEAU:
+		/* y does not matter above 0.5, as a head-restraint height the head meets anyway */
+		*f = (x[0] - 0.3) * (x[0] - 0.3) + (x[1] > 0.5 ? 0 : 1e-3 * (0.5 - x[1]));
+		c[0] = x[0];            /* >= 0.4: active */
 		break;
 	}
 	return TL_OK;
@@ -200,6 +205,47 @@ test_hole(void)
 	tl_opt_result_done(&r);
 }
 
+/*
+ * A plateau: Nelder-Mead cycles among points it has run (found in the record,
+ * so free); the search must still end (stall or budget) and find x = 0.4, the
+ * constrained minimum, with y anywhere on the plateau.
+ */
+static void
+test_plateau(void)
+{
+	tl_opt_problem p;
+	tl_opt_result r;
+	tl_error err;
+	ctx k;
+
+	setup(&p, &k, PLATEAU, 2);
+	p.lo[0] = 0, p.hi[0] = 1, p.x0[0] = 0.8;
+	p.lo[1] = 0, p.hi[1] = 1, p.x0[1] = 0.8;
+	p.ncons = 1;
+	p.bound[0] = 0.4, p.ge[0] = 1;
+	CHECK(tl_optimise(&p, &r, &err) == TL_OK, "plateau: %s", err.text);
+	if (r.nruns == 0)
+		return;
+	CHECK(r.nsearch <= p.budget, "the search ended within its budget (%ld runs)", r.nsearch);
+	CHECK(r.feasible && r.run[r.best].x[0] >= 0.4, "feasible: x %.9g", r.run[r.best].x[0]);
+	CHECK_ABS("plateau x", r.run[r.best].x[0], 0.4, 1e-3);
+	CHECK(r.run[r.best].x[1] >= 0.5, "y on the plateau: %g", r.run[r.best].x[1]);
+	tl_opt_result_done(&r);
+
+	/* without the constraint the cycle is what ends the search */
+	setup(&p, &k, PLATEAU, 2);
+	p.lo[0] = 0, p.hi[0] = 1, p.x0[0] = 0.8;
+	p.lo[1] = 0, p.hi[1] = 1, p.x0[1] = 0.8;
+	p.budget = 100000;
+	CHECK(tl_optimise(&p, &r, &err) == TL_OK, "plateau, no constraint: %s", err.text);
+	if (r.nruns == 0)
+		return;
+	CHECK(r.nsearch < 100000 && (r.converged || r.stalled), "ended after %ld runs: converged "
+	      "%d stalled %d", r.nsearch, r.converged, r.stalled);
+	CHECK_ABS("plateau x, no constraint", r.run[r.best].x[0], 0.3, 1e-3);
+	tl_opt_result_done(&r);
+}
+
 static void
 test_limits(void)
 {
@@ -255,6 +301,7 @@ main(void)
 	test_kkt();
 	test_corner();
 	test_hole();
+	test_plateau();
 	test_limits();
 	return check_done("test_optimise");
 }

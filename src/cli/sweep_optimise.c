@@ -187,7 +187,10 @@ print_report(const opt_ctx *c, const tl_opt_problem *p, const tl_opt_result *r)
 	       "revisited points not run again; %d round%s; %s\n", r->nruns, r->nsearch,
 	       p->budget, r->nruns - r->nsearch, r->nfailed, r->nrevisits, r->rounds,
 	       r->rounds == 1 ? "" : "s",
-	       r->converged ? "converged (simplex smaller than --xtol)" : "not converged (budget spent)");
+	       r->converged ? "converged (simplex smaller than --xtol)"
+	       : r->stalled ? "stalled (the simplex cycled over runs already made: the metric "
+			      "is flat along some value)"
+	       : "not converged (budget spent)");
 	printf("optimum: run %ld%s\n", r->best,
 	       r->feasible ? "" : " (no run met every constraint: the least violating one)");
 	printf("%-36s  %-22s  %-22s  %s\n", "", "start (run 0)", "optimum", "range");

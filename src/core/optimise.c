@@ -248,7 +248,15 @@ check_problem(const tl_opt_problem *p, tl_error *err)
 	return TL_OK;
 }
 
-/* One round of the simplex from the unit point u0 with step; converged = 1 on xtol. */
+/*
+ * One round of the simplex from the unit point u0 with step: 1 when it
+ * shrank below xtol, 0 when it stopped otherwise (budget, error), -1 when it
+ * stalled: TL_OPT_STALL (n + 1) iterations in a row that ran nothing new.
+ * Nelder-Mead can cycle on a plateau (a value the metric does not depend
+ * on, over part of its range: reflections back and forth among the same
+ * points); the record makes each cycle free, so without this the loop
+ * would never end.
+ */
 static int
 simplex_round(opt_state *s, const double *u0, double step)
 {
@@ -256,7 +264,7 @@ simplex_round(opt_state *s, const double *u0, double step)
 	gsl_multimin_function fn = { objective, (size_t)p->n, s };
 	gsl_multimin_fminimizer *m;
 	gsl_vector *x = gsl_vector_alloc((size_t)p->n), *ss = gsl_vector_alloc((size_t)p->n);
-	int converged = 0;
+	int converged = 0, stall = 0;
 
 	m = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, (size_t)p->n);
 	if (x == NULL || ss == NULL || m == NULL) {
@@ -277,9 +285,15 @@ simplex_round(opt_state *s, const double *u0, double step)
 		goto done;
 	}
 	while (!s->stop) {
+		long before = s->r->nruns;
 		int status = gsl_multimin_fminimizer_iterate(m);
 		if (s->stop)
 			break;
+		stall = s->r->nruns == before ? stall + 1 : 0;
+		if (stall >= TL_OPT_STALL * (p->n + 1)) {
+			converged = -1;
+			break;
+		}
 		if (status != GSL_SUCCESS) {
 			/* GSL_ENOPROG: the simplex cannot move (it has shrunk to rounding) */
 			converged = status == GSL_ENOPROG;
@@ -358,7 +372,9 @@ tl_optimise(const tl_opt_problem *p, tl_opt_result *r, tl_error *err)
 			}
 		for (int i = 0; i < p->n; i++)
 			u[i] = (r->run[b].x[i] - p->lo[i]) / (p->hi[i] - p->lo[i]);
-		r->converged = simplex_round(&s, u, step);
+		int end = simplex_round(&s, u, step);
+		r->converged = end == 1;
+		r->stalled = end == -1;
 		r->rounds = k + 1;
 		step *= TL_OPT_STEP_SHRINK;
 		if (step < 10 * p->xtol)

@@ -44,7 +44,10 @@
  * clamped point outside the box projects onto one already run) is taken
  * from the record of runs (points within TL_OPT_SAME of each range of one
  * run are that run).  The budget counts distinct runs; when it is
- * spent the search stops (converged = 0).  After the search, the
+ * spent the search stops (converged = 0); a round whose simplex only
+ * revisits points already run, TL_OPT_STALL (n + 1) iterations in a row,
+ * ends (stalled = 1: Nelder-Mead cycling on a plateau, where the metric does
+ * not depend on a value).  After the search, the
  * neighbourhood: the best point with each value moved by +-near of its
  * range (clamped; a move that a bound cancels is not run), a local check
  * that no small move does better.
@@ -61,6 +64,8 @@
 #define TL_OPT_ROUNDS 3          /* rounds with constraints (mu 1, 1e2, 1e4) */
 #define TL_OPT_STEP_SHRINK 0.2   /* each later round's simplex step, times the last */
 #define TL_OPT_SAME 1e-12        /* points closer than this share of each range are one */
+#define TL_OPT_STALL 10          /* a round ends after this many (n + 1) iterations that ran
+                                    nothing new (a cycle on a plateau; optimise.c) */
 
 /*
  * One run at x (n values): the metric *f and the constrained outputs
@@ -101,6 +106,7 @@ typedef struct tl_opt_result {
 	int feasible;                  /* 0: no evaluated point met every constraint (best
 	                                  is then the least violating one) */
 	int converged;                 /* 1: the last round's simplex shrank below xtol */
+	int stalled;                   /* 1: it cycled over points already run (a plateau) */
 	int rounds;                    /* rounds run */
 	long nsearch;                  /* distinct runs of the search */
 	long nfailed;                  /* of every run */
