@@ -101,6 +101,24 @@ expect_status 1 "a constraint no run meets"
 expect_stderr_line "no run met every constraint" "says so"
 expect_stdout "(no run met every constraint: the least violating one)" "reports the least violating"
 
+# -- failed runs on the way: a range half of which the seat refuses ---------------
+# (the rebound falls with friction, so the search runs into friction < 0)
+run sweep --optimise=rebound_velocity --vary seat:contact.friction=-0.3:0.5 --budget 15 \
+	--step 0.3 -o fail.csv
+expect_status 0 "a search through failing runs"
+nf=$(grep -v '^#' fail.csv | tail -n +2 | grep -vc ',ok$')
+checks=$((checks + 1))
+[ "$(grep -c "friction must be >= 0" fail.csv)" -ge 1 ] || fail "some runs failed on the way"
+checks=$((checks + 1))
+grep -q "; $nf failed; " "$TMPD/out" || fail "the report counts the file's $nf failed runs: $(grep '^runs:' "$TMPD/out")"
+best=$(sed -n 's/^optimum: run \([0-9]*\)$/\1/p' "$TMPD/out")
+row=$(grep "^$best," fail.csv)
+checks=$((checks + 1))
+echo "$row" | grep -q ',ok$' || fail "the optimum is a run that ended: $row"
+checks=$((checks + 1))
+awk -v f="$(echo "$row" | cut -d, -f2)" 'BEGIN { exit !(f >= 0 && f < 0.1) }' ||
+	fail "the optimum lies next to the failures, at friction >= 0: $row"
+
 # -- bad input -------------------------------------------------------------------
 run sweep --optimise --vary backset --constraint 'rebound_velocity<4'
 expect_status 2 "a constraint without <= or >="

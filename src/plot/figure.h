@@ -163,7 +163,8 @@ tl_series *tl_panel_add_series(tl_panel *p, const char *label, const double *x,
 
 /*
  * Give the panel a map (replacing one it had): grid (x nx values, y ny
- * values, z nx ny) or points (x, y, z n each), copied in; the scale is the
+ * values, z nx ny) or points (nx of them: x, y, z nx values each; ny
+ * unused), copied in; the scale is the
  * finite z's extent (widened around a single value).  Errors: TL_ERR_INVALID
  * for no finite z, a grid whose x or y is not ascending, fewer than 2
  * values of each; TL_ERR_NOMEM.
