@@ -129,6 +129,9 @@ expect_stderr_line "no metric 'rebound'" "the unknown name"
 run sweep --optimise=nic --vary backset
 expect_status 2 "an unknown metric"
 expect_stderr_line "--optimise=nic: no such metric" "named"
+run sweep --optimise nic_max --vary backset
+expect_status 2 "the metric as a separate word"
+expect_stderr_line "unexpected argument 'nic_max' (a metric goes --optimise=METRIC)" "the hint"
 run sweep --optimise=flexible.nkm_case --vary backset
 expect_status 2 "a text column is no metric"
 run sweep --optimise --vary backset -j 2

@@ -587,7 +587,8 @@ parse_args(int argc, char **argv, sweep_args *a)
 	if (a->merge + (a->analyse != NULL) + (a->resume != NULL) + (a->accept != NULL) > 1)
 		return cli_usage(CMD, "--merge, --analyse, --accept and --resume go alone");
 	if (!a->merge && optind < argc)
-		return cli_usage(CMD, "unexpected argument '%s'", argv[optind]);
+		return cli_usage(CMD, "unexpected argument '%s'%s", argv[optind],
+				 a->optimise ? " (a metric goes --optimise=METRIC)" : "");
 	if (a->merge && optind == argc)
 		return cli_usage(CMD, "--merge needs the shard files");
 	if (a->resume && a->out)
