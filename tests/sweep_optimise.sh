@@ -119,6 +119,13 @@ checks=$((checks + 1))
 awk -v f="$(echo "$row" | cut -d, -f2)" 'BEGIN { exit !(f >= 0 && f < 0.1) }' ||
 	fail "the optimum lies next to the failures, at friction >= 0: $row"
 
+# -- a start outside the range given is clamped into it ----------------------------
+run sweep --optimise --vary backset=0.02:0.05 --budget 6 --near 0
+expect_status 0 "a range that leaves out the file's value"
+expect_stdout "0.02 .. 0.05; start clamped from the file's 0.063" "the clamp is reported"
+checks=$((checks + 1))
+grep -q '^backset \[m\]  *0.05  ' "$TMPD/out" || fail "the start is the range's end: $(grep '^backset' "$TMPD/out")"
+
 # -- bad input -------------------------------------------------------------------
 run sweep --optimise --vary backset --constraint 'rebound_velocity<4'
 expect_status 2 "a constraint without <= or >="

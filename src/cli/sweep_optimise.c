@@ -205,8 +205,13 @@ print_report(const opt_ctx *c, const tl_opt_problem *p, const tl_opt_result *r)
 		sweep_fmt_exact(s0->x[i], v, sizeof v);
 		printf("  %-22s", v);
 		sweep_fmt_exact(b->x[i], v, sizeof v);
-		printf("  %-22s  %s .. %s%s\n", v, lo, hi,
+		printf("  %-22s  %s .. %s%s", v, lo, hi,
 		       b->x[i] == p->lo[i] || b->x[i] == p->hi[i] ? " (on its bound)" : "");
+		if (p->x0[i] != s0->x[i]) {
+			sweep_fmt_exact(p->x0[i], v, sizeof v);
+			printf("; start clamped from the file's %s", v);
+		}
+		printf("\n");
 	}
 	for (int j = -1; j < p->ncons; j++) {
 		int col = j < 0 ? c->metric : c->cons[j];
