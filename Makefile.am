@@ -53,7 +53,8 @@ src_libtorsolab_a_SOURCES = \
 	src/core/metrics.c src/core/metrics.h \
 	src/core/paper.c src/core/paper.h \
 	src/core/ranges.c src/core/ranges.h \
-	src/core/study.c src/core/study.h
+	src/core/study.c src/core/study.h \
+	src/core/optimise.c src/core/optimise.h
 
 CORE_LIBS = src/libtorsolab.a $(GSL_LIBS) $(LINALG_LIBS) $(LIBS)
 
@@ -151,7 +152,7 @@ src_torsolab_SOURCES = \
 	src/cli/cmd_pulse.c \
 	src/cli/cmd_identify.c \
 	src/cli/cmd_impact.c \
-	src/cli/cmd_sweep.c src/cli/sweep.h src/cli/sweep_files.c
+	src/cli/cmd_sweep.c src/cli/sweep.h src/cli/sweep_files.c src/cli/sweep_optimise.c
 src_torsolab_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS)
 src_torsolab_LDADD = $(TUI_LIBS)
 
@@ -271,7 +272,8 @@ check_PROGRAMS = \
 	tests/test_strbuf \
 	tests/test_csv \
 	tests/test_expr \
-	tests/test_study
+	tests/test_study \
+	tests/test_optimise
 tests_test_ini_SOURCES = tests/test_ini.c tests/check.h
 tests_test_ini_LDADD = $(CORE_LIBS)
 tests_test_model_SOURCES = tests/test_model.c tests/check.h
@@ -316,6 +318,8 @@ tests_test_csv_SOURCES = tests/test_csv.c tests/check.h
 tests_test_csv_LDADD = $(CORE_LIBS)
 tests_test_study_SOURCES = tests/test_study.c tests/check.h
 tests_test_study_LDADD = $(CORE_LIBS)
+tests_test_optimise_SOURCES = tests/test_optimise.c tests/check.h
+tests_test_optimise_LDADD = $(CORE_LIBS)
 
 TESTS = $(check_PROGRAMS) \
 	tests/cli.sh \
@@ -334,11 +338,12 @@ TESTS = $(check_PROGRAMS) \
 	tests/clang.sh \
 	tests/user_text.sh \
 	tests/sweep.sh \
+	tests/sweep_optimise.sh \
 	tests/sweep_parallel.sh \
 	tests/layers.sh
 EXTRA_DIST += tests/layers.sh
 EXTRA_DIST += tests/parser_cuts.sh tests/lesson_limits.sh tests/messages.sh tests/stdout_full.sh \
-	tests/output_files.sh tests/clang.sh tests/user_text.sh tests/sweep.sh tests/sweep_parallel.sh
+	tests/output_files.sh tests/clang.sh tests/user_text.sh tests/sweep.sh tests/sweep_optimise.sh tests/sweep_parallel.sh
 EXTRA_DIST += tests/cli.sh tests/parser_errors.sh tests/independent.sh tests/lesson.sh \
 	tests/independent_modes.py tests/independent_damping.py tests/man.sh tests/lib.sh
 EXTRA_DIST += tests/pulse.sh tests/impact.sh
