@@ -139,6 +139,20 @@ expect_stderr_line "--optimise=nic: no such metric" "named"
 run sweep --optimise nic_max --vary backset
 expect_status 2 "the metric as a separate word"
 expect_stderr_line "unexpected argument 'nic_max' (a metric goes --optimise=METRIC)" "the hint"
+# two basins of NIC over the backset (30 and 85 mm on the default torso):
+# one start from 63 mm finds the upper; Sobol starts find the lower too, and
+# the answer is the best of all starts, each start's best listed
+run sweep --optimise --vary backset --starts 3 --budget 300
+expect_status 0 "three starts"
+expect_stdout "starts: 3 of 3 searched" "the starts are reported"
+checks=$((checks + 1))
+awk '/^  start  0: best run/ { s0 = $(NF - 1) + 0 }
+	/^flexible.nic_max/ { opt = $4 + 0 }
+	/^  start  [12]: best run/ { v = $(NF - 1) + 0; if (min == "" || v < min) min = v }
+	END { exit !(opt <= s0 && opt <= min + 1e-9 && min < s0 - 0.5) }' "$TMPD/out" ||
+	fail "the optimum is the best start's, and a Sobol start beats the first by 0.5: $(grep -E '^  start|^flexible.nic' "$TMPD/out")"
+run sweep --optimise --vary backset --starts 65
+expect_status 2 "more starts than the limit"
 run sweep --optimise=flexible.nkm_case --vary backset
 expect_status 2 "a text column is no metric"
 run sweep --optimise --vary backset -j 2

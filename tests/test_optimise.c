@@ -21,7 +21,7 @@ typedef struct ctx {
 	long fail_at_call;       /* the call that returns an error (0: none) */
 } ctx;
 
-enum { ROSENBROCK, KKT, CORNER, HOLE, START_FAILS, PLATEAU };
+enum { ROSENBROCK, KKT, CORNER, HOLE, START_FAILS, PLATEAU, DOUBLE_WELL };
 
 static tl_status
 fn(void *vc, const double *x, double *f, double *c, int *ok, tl_error *err)
@@ -52,6 +52,10 @@ fn(void *vc, const double *x, double *f, double *c, int *ok, tl_error *err)
 	case START_FAILS:
 		*ok = x[0] > 0.5;
 		*f = x[0];
+		break;
+	case DOUBLE_WELL:
+		/* two minima, f' = 4x^3 - 4x + 0.3 = 0 near -1.04 (the lower) and 0.96 */
+		*f = (x[0] * x[0] - 1) * (x[0] * x[0] - 1) + 0.3 * x[0];
 		break;
 	case PLATEAU:
 		/* y does not matter above 0.5, as a head-restraint height the head meets anyway */
@@ -294,9 +298,59 @@ test_limits(void)
 	CHECK(k.calls == 0, "nothing run for a bad problem");
 }
 
+/* Nelder-Mead is local: from x0 = 1.5 one start ends in the upper well;
+ * with Sobol starts one of them lands in the lower, and the answer is its
+ * minimum (a root of f' = 4x^3 - 4x + 0.3, by Newton from -1 here). */
+static void
+test_starts(void)
+{
+	tl_opt_problem p;
+	tl_opt_result r;
+	tl_error err;
+	ctx k;
+	double lo = -1, up = 1;
+
+	for (int i = 0; i < 50; i++) {
+		lo -= (4 * lo * lo * lo - 4 * lo + 0.3) / (12 * lo * lo - 4);
+		up -= (4 * up * up * up - 4 * up + 0.3) / (12 * up * up - 4);
+	}
+	setup(&p, &k, DOUBLE_WELL, 1);
+	p.lo[0] = -2, p.hi[0] = 2, p.x0[0] = 1.5;
+	p.xtol = 1e-6;
+	p.budget = 1000;
+	CHECK(tl_optimise(&p, &r, &err) == TL_OK, "double well, one start: %s", err.text);
+	if (r.nruns > 0) {
+		CHECK_ABS("one start: the upper well", r.run[r.best].x[0], up, 1e-4);
+		CHECK(r.nstarts == 1 && r.start_best[0] == r.best, "one start reported");
+	}
+	tl_opt_result_done(&r);
+	p.nstarts = 4;
+	CHECK(tl_optimise(&p, &r, &err) == TL_OK, "double well, four starts: %s", err.text);
+	if (r.nruns > 0) {
+		int lower = 0, upper = 0;
+		CHECK_ABS("four starts: the lower well", r.run[r.best].x[0], lo, 1e-4);
+		CHECK(r.nstarts == 4, "four starts searched (%d)", r.nstarts);
+		CHECK_ABS("the first start still ends in the upper well",
+			  r.run[r.start_best[0]].x[0], up, 1e-4);
+		for (int a = 0; a < r.nstarts; a++) {
+			double x = r.run[r.start_best[a]].x[0];
+			lower += fabs(x - lo) < 1e-3;
+			upper += fabs(x - up) < 1e-3;
+			CHECK(r.start_end[a] == 1, "start %d converged", a);
+		}
+		CHECK(lower >= 1 && upper >= 1 && lower + upper == 4,
+		      "every start ends in a well, both found (%d lower, %d upper)", lower, upper);
+		CHECK(r.nsearch <= p.budget, "one budget for all starts");
+	}
+	tl_opt_result_done(&r);
+	p.nstarts = TL_OPT_MAX_STARTS + 1;
+	CHECK(tl_optimise(&p, &r, &err) == TL_ERR_INVALID, "too many starts refused");
+}
+
 int
 main(void)
 {
+	test_starts();
 	test_rosenbrock();
 	test_kkt();
 	test_corner();

@@ -25,6 +25,7 @@
 #include "config.h"
 #include "cli.h"
 #include "sweep.h"
+#include "core/optimise.h"
 #include "../core/csv.h"
 #include "../core/datapath.h"
 #include "../core/fileio.h"
@@ -57,7 +58,7 @@ enum {
 	OPT_TORSO = 0x3001, OPT_DESIGN, OPT_VARY, OPT_RANGES, OPT_LEVELS, OPT_SEED, OPT_BASE,
 	OPT_SHARD, OPT_FORCE, OPT_RESUME, OPT_MERGE, OPT_ANALYSE, OPT_BOOT, OPT_CONF,
 	OPT_RATE, OPT_DURATION, OPT_TOL, OPT_ACCEPT, OPT_ABC_POINTS, OPT_ABC_MM, OPT_BINS,
-	OPT_OPTIMISE, OPT_CONSTRAINT, OPT_BUDGET, OPT_STEP, OPT_XTOL, OPT_NEAR
+	OPT_OPTIMISE, OPT_CONSTRAINT, OPT_BUDGET, OPT_STEP, OPT_XTOL, OPT_NEAR, OPT_STARTS
 };
 
 /* ---- signals ------------------------------------------------------------- */
@@ -248,6 +249,8 @@ sweep_format_header(const tl_study *s, const sweep_args *a, const sweep_inputs *
 			fprintf(fp, " --constraint '%s'", a->constraint[j]);
 		fprintf(fp, " --budget %ld --step %.10g --xtol %.10g --near %.10g", a->budget,
 			a->step, a->xtol, a->near);
+		if (a->starts > 1)
+			fprintf(fp, " --starts %d", a->starts);
 	} else {
 		fprintf(fp, "# command: torsolab sweep --design %s", tl_design_name(s->design));
 	}
@@ -388,6 +391,7 @@ parse_args(int argc, char **argv, sweep_args *a)
 		{ "step", required_argument, NULL, OPT_STEP },
 		{ "xtol", required_argument, NULL, OPT_XTOL },
 		{ "near", required_argument, NULL, OPT_NEAR },
+		{ "starts", required_argument, NULL, OPT_STARTS },
 		{ "help", no_argument, NULL, 'h' },
 		{ NULL, 0, NULL, 0 }
 	};
@@ -416,6 +420,7 @@ parse_args(int argc, char **argv, sweep_args *a)
 	a->step = 0.1;
 	a->xtol = 1e-3;
 	a->near = 0.02;
+	a->starts = 1;
 	optind = 1;
 	opterr = 0;
 	while ((c = getopt_long(argc, argv, ":m:s:p:j:o:n:h", longopts, NULL)) != -1) {
@@ -566,6 +571,12 @@ parse_args(int argc, char **argv, sweep_args *a)
 				return TL_EXIT_USAGE;
 			a->opt_given = 1;
 			break;
+		case OPT_STARTS:
+			if (parse_long("--starts", optarg, 1, TL_OPT_MAX_STARTS, &v))
+				return TL_EXIT_USAGE;
+			a->starts = (int)v;
+			a->opt_given = 1;
+			break;
 		default:
 			return cli_bad_option(CMD, c, argv);
 		}
@@ -581,7 +592,7 @@ parse_args(int argc, char **argv, sweep_args *a)
 					 "not apply");
 		a->design = TL_DESIGN_OPTIMISE;
 	} else if (a->opt_given) {
-		return cli_usage(CMD, "--constraint, --budget, --step, --xtol and --near belong to "
+		return cli_usage(CMD, "--constraint, --budget, --step, --xtol, --near and --starts belong to "
 				 "--optimise");
 	}
 	if (a->merge + (a->analyse != NULL) + (a->resume != NULL) + (a->accept != NULL) > 1)

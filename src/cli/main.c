@@ -187,7 +187,7 @@ const cli_command cli_commands[] = {
 	  "sweep --analyse FILE [--bootstrap B] [--seed S] [--level P] | "
 	  "sweep --accept FILE [--abc-points P] [--abc-mm M] [--bins N] | "
 	  "sweep --optimise[=METRIC] [--constraint 'NAME<=V'|'NAME>=V']... [--budget N] "
-	  "[--step F] [--xtol F] [--near F] [--vary NAME[=LOW:HIGH]]... [--ranges[=FILE]] "
+	  "[--step F] [--xtol F] [--near F] [--starts N] [--vary NAME[=LOW:HIGH]]... [--ranges[=FILE]] "
 	  "[-o FILE [--force]]",
 	  "a study of the rear impact over seat, model and pulse values, on every core",
 	  "  -m MODEL, -s SEAT, -p PULSE  as for impact\n"
@@ -235,6 +235,8 @@ const cli_command cli_commands[] = {
 	  "      --step F         first simplex step, a share of each range (default 0.1)\n"
 	  "      --xtol F         stop when the simplex is smaller (share of range; 0.001)\n"
 	  "      --near F         the neighbourhood's move, share of range (0.02; 0: none)\n"
+	  "      --starts N       search from the start and N-1 Sobol points of the ranges\n"
+	  "                       (Nelder-Mead is local; default 1), each start's best shown\n"
 	  "      --rate HZ, --duration MS, --tol TOL  as for impact\n"
 	  "  (one CSV row per run: run, the values, every metric impact reports, per torso,\n"
 	  "  with both torsos the paper.* distance columns, status ok or the failure;\n"

@@ -55,6 +55,7 @@ typedef struct sweep_args {
 	int nconstraint;
 	long budget;
 	double step, xtol, near;
+	int starts;                /* --starts: the start, then Sobol points of the box */
 	int design_given, n_given, jobs_given, base_given, levels_given, opt_given;
 } sweep_args;
 

@@ -191,6 +191,22 @@ print_report(const opt_ctx *c, const tl_opt_problem *p, const tl_opt_result *r)
 	       : r->stalled ? "stalled (the simplex cycled over runs already made: the metric "
 			      "is flat along some value)"
 	       : "not converged (budget spent)");
+	if (r->nstarts > 1 || p->nstarts > 1) {
+		/* every start's own best: the basins the search found */
+		printf("starts: %d of %d searched (the first the given start, then Sobol points of "
+		       "the ranges)\n", r->nstarts, p->nstarts);
+		for (int a = 0; a < r->nstarts; a++) {
+			long k = r->start_best[a];
+			if (k < 0 || !r->run[k].ok) {
+				printf("  start %2d: its point failed\n", a);
+				continue;
+			}
+			printf("  start %2d: best run %ld, %s %.10g%s, %s\n", a, k, c->col[c->metric],
+			       r->run[k].f, r->run[k].feasible ? "" : " (breaks a constraint)",
+			       r->start_end[a] == 1 ? "converged" : r->start_end[a] == -1 ? "stalled"
+			       : "stopped (budget)");
+		}
+	}
 	printf("optimum: run %ld%s\n", r->best,
 	       r->feasible ? "" : " (no run met every constraint: the least violating one)");
 	printf("%-36s  %-22s  %-22s  %s\n", "", "start (run 0)", "optimum", "range");
@@ -335,6 +351,7 @@ sweep_optimise(const sweep_args *a)
 	p.step = a->step;
 	p.xtol = a->xtol;
 	p.near = a->near;
+	p.nstarts = a->starts;
 	p.fn = run_fn;
 	p.ctx = &c;
 	for (int i = 0; i < s.nvars; i++) {

@@ -9,6 +9,7 @@
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_multimin.h>
+#include <gsl/gsl_qrng.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,6 +22,7 @@ tl_opt_problem_init(tl_opt_problem *p)
 	p->step = 0.1;
 	p->xtol = 1e-3;
 	p->near = 0.02;
+	p->nstarts = 1;
 }
 
 double
@@ -45,6 +47,8 @@ typedef struct opt_state {
 	double fs;              /* |f(x0)|, the metric's scale */
 	double mu;              /* this round's penalty weight */
 	int round;
+	int start;              /* the start being searched */
+	long sbest;             /* its best run so far, run or revisited by it (-1: none) */
 	double worst;           /* the largest penalised value of an ok run so far */
 	int stop;               /* 1: budget spent or an error: leave the loop */
 	tl_status st;           /* an error of fn or of memory */
@@ -145,6 +149,7 @@ evaluate(opt_state *s, const double *x, int round, long budget)
 	}
 	memcpy(run->x, x, (size_t)p->n * sizeof *x);
 	run->round = round;
+	run->start = s->start;
 	r->nruns++;
 	if (round >= 0)
 		r->nsearch++;
@@ -165,6 +170,8 @@ evaluate(opt_state *s, const double *x, int round, long budget)
 	return r->nruns - 1;
 }
 
+static int better(const tl_opt_problem *p, const tl_opt_run *a, const tl_opt_run *b);
+
 /* The function the simplex minimises (optimise.h: P). */
 static double
 objective(const gsl_vector *u, void *params)
@@ -181,6 +188,9 @@ objective(const gsl_vector *u, void *params)
 	k = evaluate(s, x, s->round, s->p->budget);
 	if (k < 0 || !s->r->run[k].ok)
 		return s->worst + 1 + outside;
+	/* a point another start ran counts for this one too: the basin is the same */
+	if (s->sbest < 0 || better(s->p, &s->r->run[k], &s->r->run[s->sbest]))
+		s->sbest = k;
 	v = penalised(s, &s->r->run[k]);
 	if (v > s->worst)
 		s->worst = v;
@@ -243,6 +253,9 @@ check_problem(const tl_opt_problem *p, tl_error *err)
 		return tl_error_set(err, TL_ERR_INVALID,
 				    "optimise: step %g (0, 1], xtol %g (0, 1), near %g [0, 1]",
 				    p->step, p->xtol, p->near);
+	if (p->nstarts < 1 || p->nstarts > TL_OPT_MAX_STARTS)
+		return tl_error_set(err, TL_ERR_INVALID, "optimise: %d starts (1 to %d)",
+				    p->nstarts, TL_OPT_MAX_STARTS);
 	if (p->fn == NULL)
 		return tl_error_set(err, TL_ERR_INVALID, "optimise: no function");
 	return TL_OK;
@@ -322,6 +335,7 @@ tl_optimise(const tl_opt_problem *p, tl_opt_result *r, tl_error *err)
 	double u[TL_OPT_MAX_VARS], x[TL_OPT_MAX_VARS], step;
 	long k0;
 	int nrounds;
+	gsl_qrng *qrng = NULL;
 
 	memset(r, 0, sizeof *r);
 	if (check_problem(p, err) != TL_OK)
@@ -353,33 +367,62 @@ tl_optimise(const tl_opt_problem *p, tl_opt_result *r, tl_error *err)
 		s.fs = fabs(r->run[k0].f);
 	s.worst = penalised(&s, &r->run[k0]);
 	old = gsl_set_error_handler_off();
-	nrounds = p->ncons > 0 ? TL_OPT_ROUNDS : 1;
-	step = p->step;
-	for (int k = 0; k < nrounds && !s.stop; k++) {
-		long b = -1;
-		s.round = k;
-		s.mu = TL_OPT_MU0 * pow(TL_OPT_MU_GROWTH, k);
-		/* this round's penalised values of the runs so far: the worst for failures */
-		s.worst = -HUGE_VAL;
-		for (long q = 0; q < r->nruns; q++)
-			if (r->run[q].ok) {
-				double v = penalised(&s, &r->run[q]);
-				if (v > s.worst)
-					s.worst = v;
-				/* start from the best penalised point so far */
-				if (b < 0 || v < penalised(&s, &r->run[b]))
-					b = q;
-			}
-		for (int i = 0; i < p->n; i++)
-			u[i] = (r->run[b].x[i] - p->lo[i]) / (p->hi[i] - p->lo[i]);
-		int end = simplex_round(&s, u, step);
-		r->converged = end == 1;
-		r->stalled = end == -1;
-		r->rounds = k + 1;
-		step *= TL_OPT_STEP_SHRINK;
-		if (step < 10 * p->xtol)
-			step = 10 * p->xtol;
+	if (p->nstarts > 1) {
+		qrng = gsl_qrng_alloc(gsl_qrng_sobol, (unsigned)p->n);
+		if (qrng == NULL) {
+			gsl_set_error_handler(old);
+			s.st = tl_error_set(err, TL_ERR_NOMEM, "out of memory (Sobol starts)");
+			goto fail;
+		}
 	}
+	nrounds = p->ncons > 0 ? TL_OPT_ROUNDS : 1;
+	for (int a = 0; a < p->nstarts && !s.stop; a++) {
+		long first = k0;
+		s.start = a;
+		if (a > 0) {
+			/* the next Sobol point of the box, run as this start's first point */
+			gsl_qrng_get(qrng, u);
+			for (int i = 0; i < p->n; i++)
+				x[i] = p->lo[i] + u[i] * (p->hi[i] - p->lo[i]);
+			first = evaluate(&s, x, 0, p->budget);
+			if (s.st != TL_OK || s.stop)
+				break;
+			r->start_best[a] = -1;
+			r->nstarts = a + 1;
+			if (!r->run[first].ok)
+				continue;
+		}
+		r->nstarts = a + 1;
+		s.sbest = first;
+		step = p->step;
+		for (int k = 0; k < nrounds && !s.stop; k++) {
+			long b = -1;
+			s.round = k;
+			s.mu = TL_OPT_MU0 * pow(TL_OPT_MU_GROWTH, k);
+			/* this round's penalised values of the runs so far: the worst for
+			 * failures; the round starts from this start's best point (the
+			 * first round: the start itself) */
+			s.worst = -HUGE_VAL;
+			for (long q = 0; q < r->nruns; q++)
+				if (r->run[q].ok) {
+					double v = penalised(&s, &r->run[q]);
+					if (v > s.worst)
+						s.worst = v;
+				}
+			b = k == 0 ? first : s.sbest;
+			for (int i = 0; i < p->n; i++)
+				u[i] = (r->run[b].x[i] - p->lo[i]) / (p->hi[i] - p->lo[i]);
+			int end = simplex_round(&s, u, step);
+			r->start_end[a] = end;
+			r->start_best[a] = s.sbest;
+			r->rounds = k + 1;
+			step *= TL_OPT_STEP_SHRINK;
+			if (step < 10 * p->xtol)
+				step = 10 * p->xtol;
+		}
+	}
+	if (qrng)
+		gsl_qrng_free(qrng);
 	gsl_set_error_handler(old);
 	if (s.st != TL_OK)
 		goto fail;
@@ -387,6 +430,16 @@ tl_optimise(const tl_opt_problem *p, tl_opt_result *r, tl_error *err)
 	for (long q = 1; q < r->nruns; q++)
 		if (better(p, &r->run[q], &r->run[r->best]))
 			r->best = q;
+	/* the answer's start: the first whose best it is */
+	{
+		int a = 0;
+		while (a < r->nstarts - 1 && r->start_best[a] != r->best)
+			a++;
+		if (r->start_best[a] != r->best)
+			a = r->run[r->best].start;
+		r->converged = r->start_end[a] == 1;
+		r->stalled = r->start_end[a] == -1;
+	}
 	r->feasible = r->run[r->best].feasible;
 	/* the neighbourhood: +-near of each range around the answer, not counted in the budget */
 	s.stop = 0;

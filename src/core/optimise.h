@@ -51,6 +51,16 @@
  * neighbourhood: the best point with each value moved by +-near of its
  * range (clamped; a move that a bound cancels is not run), a local check
  * that no small move does better.
+ *
+ * Starts.  Nelder-Mead is a local method: from one start it finds the
+ * minimum whose basin the start lies in (NIC against the backset has two,
+ * at 30 and at 85 mm on the default torso).  With nstarts > 1 the search
+ * is repeated from the given start and from nstarts - 1 points of GSL's
+ * Sobol sequence over the box (gsl_qrng_sobol, the design of `sweep
+ * --design sobol`; deterministic), each start's rounds beginning from its
+ * own point, the budget shared; the answer is the best run of all, and each
+ * start's own best is reported (start_best) so the basins found are shown,
+ * not hidden.  A start point that fails is skipped, except the first.
  */
 #ifndef TL_OPTIMISE_H
 #define TL_OPTIMISE_H
@@ -59,6 +69,7 @@
 
 #define TL_OPT_MAX_VARS 40
 #define TL_OPT_MAX_CONS 16
+#define TL_OPT_MAX_STARTS 64
 #define TL_OPT_MU0 1.0           /* the first round's penalty weight */
 #define TL_OPT_MU_GROWTH 100.0   /* its growth per round */
 #define TL_OPT_ROUNDS 3          /* rounds with constraints (mu 1, 1e2, 1e4) */
@@ -87,11 +98,12 @@ typedef struct tl_opt_problem {
 	double step;                   /* first simplex step, share of each range (0, 1] */
 	double xtol;                   /* stop when the simplex size (GSL) < xtol, unit coords */
 	double near;                   /* neighbourhood move, share of the range; 0: none */
+	int nstarts;                   /* searches: the start, then Sobol points, 1 .. MAX_STARTS */
 	tl_opt_fn fn;
 	void *ctx;
 } tl_opt_problem;
 
-/* Defaults: budget 200, step 0.1, xtol 1e-3, near 0.02. */
+/* Defaults: budget 200, step 0.1, xtol 1e-3, near 0.02, one start. */
 void tl_opt_problem_init(tl_opt_problem *p);
 
 /* A run in the record: x (n values), f, c (ncons), ok, feasible (ok and all v_j = 0). */
@@ -99,6 +111,7 @@ typedef struct tl_opt_run {
 	double *x, f, *c;
 	int ok, feasible;
 	int round;                     /* the round that ran it; -1: the neighbourhood */
+	int start;                     /* the start whose search ran it */
 } tl_opt_run;
 
 typedef struct tl_opt_result {
@@ -113,6 +126,9 @@ typedef struct tl_opt_result {
 	long nrevisits;                /* points taken from the record, not run again */
 	long near_lo[TL_OPT_MAX_VARS], near_hi[TL_OPT_MAX_VARS];  /* run index, -1: none */
 	int near_better;               /* 1: a neighbour is feasible with a smaller f */
+	int nstarts;                   /* starts searched (fewer than asked when the budget ends) */
+	long start_best[TL_OPT_MAX_STARTS];  /* each start's best run; -1: its point failed */
+	int start_end[TL_OPT_MAX_STARTS];    /* its last round: 1 converged, 0 stopped, -1 stalled */
 	long nruns;                    /* every run, search and neighbourhood */
 	tl_opt_run *run;               /* in the order they ran */
 	int n, ncons;
