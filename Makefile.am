@@ -52,6 +52,7 @@ src_libtorsolab_a_SOURCES = \
 	src/core/impact_settle.c src/core/impact_out.c \
 	src/core/metrics.c src/core/metrics.h \
 	src/core/paper.c src/core/paper.h \
+	src/core/paramref.c src/core/paramref.h \
 	src/core/ranges.c src/core/ranges.h \
 	src/core/study.c src/core/study.h
 
@@ -259,6 +260,7 @@ check_PROGRAMS = \
 	tests/test_impact \
 	tests/test_dense \
 	tests/test_ranges \
+	tests/test_paramref \
 	tests/test_paper \
 	tests/test_strbuf \
 	tests/test_csv \
@@ -294,6 +296,8 @@ tests_test_dense_SOURCES = tests/test_dense.c tests/check.h
 tests_test_dense_LDADD = $(CORE_LIBS)
 tests_test_ranges_SOURCES = tests/test_ranges.c tests/check.h
 tests_test_ranges_LDADD = $(CORE_LIBS)
+tests_test_paramref_SOURCES = tests/test_paramref.c tests/check.h
+tests_test_paramref_LDADD = $(CORE_LIBS)
 tests_test_paper_SOURCES = tests/test_paper.c tests/check.h
 tests_test_paper_LDADD = $(CORE_LIBS)
 tests_test_identify_SOURCES = tests/test_identify.c tests/check.h

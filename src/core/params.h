@@ -23,7 +23,9 @@ typedef enum tl_ptype {
 enum {
 	TL_PF_REQUIRED = 1u << 0,  /* missing key is an error */
 	TL_PF_MIN_OPEN = 1u << 1,  /* value must be > min (not >=) */
-	TL_PF_EDITABLE = 1u << 2   /* offered for editing in the TUI */
+	TL_PF_EDITABLE = 1u << 2,  /* offered for editing in the TUI */
+	TL_PF_JOINT = 1u << 3      /* a segment's key that belongs to its lower joint: named
+				      after the joint (T6.stiffness; paramref.h) */
 };
 
 typedef struct tl_param {

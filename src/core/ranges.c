@@ -7,29 +7,19 @@
 #include "config.h"
 #include "ranges.h"
 #include "ini.h"
+#include "paramref.h"
 #include "params.h"
 
 #include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
-/* A section of a seat or model file: its table, and where its struct is. */
-typedef struct section_kind {
-	tl_range_file file;
-	const char *type;
-	const tl_param *table;
-	const size_t *n;
-	int labelled;        /* the section has a label naming one of several */
-} section_kind;
-
-static const section_kind kinds[] = {
-	{ TL_RANGE_MODEL, "model", tl_model_params, &tl_model_nparams, 0 },
-	{ TL_RANGE_MODEL, "segment", tl_segment_params, &tl_segment_nparams, 1 },
-	{ TL_RANGE_MODEL, "pelvis", tl_pelvis_params, &tl_pelvis_nparams, 0 },
-	{ TL_RANGE_MODEL, "limb", tl_limb_params, &tl_limb_nparams, 1 },
-	{ TL_RANGE_PULSE, "pulse", tl_pulse_params, &tl_pulse_nparams, 0 },
-};
-#define NKINDS (sizeof kinds / sizeof kinds[0])
+/* The section type of a file's section: paramref.h's one map of sections to tables. */
+static const tl_pref_section *
+find_kind(tl_range_file file, const char *type, tl_pref_section *buf)
+{
+	return tl_paramref_section_type((tl_pref_file)file, type, buf);
+}
 
 /* Split "zone upper" into type and label (label "" when absent). */
 static void
@@ -50,41 +40,10 @@ split_section(const char *sec, char *type, char *label, size_t size)
 		label[--k] = '\0';
 }
 
-/*
- * The section kind of a file's section type: a seat's from seat.h's one
- * table of sections (the zones labelled, "zone"), written into *buf; the
- * others from kinds[].
- */
-static const section_kind *
-find_kind(tl_range_file file, const char *type, section_kind *buf)
-{
-	if (file == TL_RANGE_SEAT) {
-		for (size_t i = 0; i < tl_seat_nsections; i++) {
-			const tl_seat_section *sec = &tl_seat_sections[i];
-			const char *name = sec->type ? sec->type : "zone";
-			if (strcmp(name, type) != 0)
-				continue;
-			*buf = (section_kind){ TL_RANGE_SEAT, name, sec->table, sec->n,
-					       sec->type == NULL };
-			return buf;
-		}
-		return NULL;
-	}
-	for (size_t i = 0; i < NKINDS; i++)
-		if (kinds[i].file == file && strcmp(kinds[i].type, type) == 0)
-			return &kinds[i];
-	return NULL;
-}
-
 const char *
 tl_range_file_name(tl_range_file f)
 {
-	switch (f) {
-	case TL_RANGE_SEAT: return "seat";
-	case TL_RANGE_MODEL: return "model";
-	case TL_RANGE_PULSE: return "pulse";
-	}
-	return "?";
+	return tl_paramref_file_name((tl_pref_file)f);
 }
 
 /*
@@ -104,29 +63,23 @@ pulse_key_bit(const char *key)
 	return 0;
 }
 
-/* The struct of section `sec` in s, m or p, and its table entry for key. */
+/*
+ * The reference (paramref.h) of section `which` of r in s, m or p, checked
+ * as a range must be: a number, a place that exists, a pulse key the
+ * pulse's shape reads.
+ */
 static tl_status
 locate(const tl_range *r, int which, const tl_seat *s, const tl_model *m, const tl_pulse *pu,
-       const tl_param **param, const void **obj, tl_error *err)
+       tl_paramref *ref, tl_error *err)
 {
-	char type[2 * TL_NAME_MAX], label[2 * TL_NAME_MAX];
 	const char *sec = r->section[which], *key = r->key[which];
-	const section_kind *kd;
-	section_kind kbuf;   /* a seat section's kind (find_kind) */
+	tl_error why;
 
-	split_section(sec, type, label, sizeof type);
-	kd = find_kind(r->file, type, &kbuf);
-	if (kd == NULL)
-		return tl_error_set(err, TL_ERR_INVALID, "range '%s': no section [%s] in a %s file",
-				    r->name, type, tl_range_file_name(r->file));
-	*param = tl_params_find(kd->table, *kd->n, key);
-	if (*param == NULL || (*param)->type != TL_PT_REAL)
+	if (tl_paramref_from_section((tl_pref_file)r->file, sec, key, m, s, ref, &why) != TL_OK)
+		return tl_error_set(err, TL_ERR_INVALID, "range '%s': %s", r->name, why.text);
+	if (ref->p->type != TL_PT_REAL)
 		return tl_error_set(err, TL_ERR_INVALID, "range '%s': [%s] has no numeric key '%s'",
-				    r->name, type, key);
-	if (kd->labelled != (label[0] != '\0'))
-		return tl_error_set(err, TL_ERR_INVALID, "range '%s': [%s] %s", r->name, type,
-				    kd->labelled ? "needs a label (which one?)" : "takes no label");
-	*obj = NULL;
+				    r->name, sec, key);
 	if (r->file == TL_RANGE_PULSE) {
 		if (pu == NULL)
 			return tl_error_set(err, TL_ERR_INVALID, "range '%s': no pulse", r->name);
@@ -135,33 +88,12 @@ locate(const tl_range *r, int which, const tl_seat *s, const tl_model *m, const 
 			return tl_error_set(err, TL_ERR_INVALID,
 					    "range '%s': a %s pulse does not read '%s'", r->name,
 					    pu->shape, key);
-		*obj = pu;
-	} else if (r->file == TL_RANGE_SEAT) {
-		if (s == NULL)
-			return tl_error_set(err, TL_ERR_INVALID, "range '%s': no seat", r->name);
-		if (!kd->labelled)
-			*obj = s;
-		else
-			for (int i = 0; i < s->nzones; i++)
-				if (strcmp(s->zone[i].name, label) == 0)
-					*obj = &s->zone[i];
-	} else {
-		if (m == NULL)
-			return tl_error_set(err, TL_ERR_INVALID, "range '%s': no model", r->name);
-		if (strcmp(type, "model") == 0)
-			*obj = m;
-		else if (strcmp(type, "pelvis") == 0)
-			*obj = m->has_pelvis ? &m->pelvis : NULL;
-		else if (strcmp(type, "segment") == 0) {
-			int k = tl_model_find_segment(m, label);
-			*obj = k >= 0 ? &m->seg[k] : NULL;
-		} else {
-			for (int i = 0; i < m->nlimbs; i++)
-				if (strcmp(m->limb[i].name, label) == 0)
-					*obj = &m->limb[i];
-		}
+	} else if (r->file == TL_RANGE_SEAT && s == NULL) {
+		return tl_error_set(err, TL_ERR_INVALID, "range '%s': no seat", r->name);
+	} else if (r->file == TL_RANGE_MODEL && m == NULL) {
+		return tl_error_set(err, TL_ERR_INVALID, "range '%s': no model", r->name);
 	}
-	if (*obj == NULL)
+	if (!tl_paramref_exists(ref, m, s))
 		return tl_error_set(err, TL_ERR_INVALID, "range '%s': the %s has no [%s]", r->name,
 				    tl_range_file_name(r->file), sec);
 	return TL_OK;
@@ -178,13 +110,12 @@ tl_status
 tl_range_get_in(const tl_range *r, const tl_seat *s, const tl_model *m, const tl_pulse *pu,
 		double *value, tl_error *err)
 {
-	const tl_param *p;
-	const void *obj;
-	tl_status st = locate(r, 0, s, m, pu, &p, &obj, err);
+	tl_paramref ref;
+	tl_status st = locate(r, 0, s, m, pu, &ref, err);
 
 	if (st != TL_OK)
 		return st;
-	*value = tl_param_get(p, obj) / p->to_si;
+	*value = tl_paramref_get(&ref, m, s, pu) / ref.p->to_si;
 	return TL_OK;
 }
 
@@ -192,8 +123,8 @@ const char *
 tl_range_unit(const tl_range *r)
 {
 	char type[2 * TL_NAME_MAX], label[2 * TL_NAME_MAX];
-	const section_kind *kd;
-	section_kind kbuf;   /* a seat section's kind (find_kind) */
+	const tl_pref_section *kd;
+	tl_pref_section kbuf;   /* the section kind (find_kind) */
 	const tl_param *p;
 
 	split_section(r->section[0], type, label, sizeof type);
@@ -213,16 +144,14 @@ tl_range_set_in(const tl_range *r, tl_seat *s, tl_model *m, tl_pulse *pu, double
 		tl_error *err)
 {
 	for (int i = 0; i < r->nsections; i++) {
-		const tl_param *p;
-		const void *obj;
+		tl_paramref ref;
 		tl_error why;
-		tl_status st = locate(r, i, s, m, pu, &p, &obj, err);
+		tl_status st = locate(r, i, s, m, pu, &ref, err);
 		if (st != TL_OK)
 			return st;
-		if (tl_param_check(p, value * p->to_si, &why) != TL_OK)
+		if (tl_paramref_set_checked(&ref, m, s, pu, value * ref.p->to_si, &why) != TL_OK)
 			return tl_error_set(err, TL_ERR_INVALID, "range '%s': [%s] %s", r->name,
 					    r->section[i], why.text);
-		tl_param_set(p, (void *)obj, value * p->to_si);
 	}
 	return TL_OK;
 }
@@ -343,8 +272,8 @@ tl_ranges_read(const char *path, tl_ranges *out, tl_error *err)
 			const char *e = strchr(p, ',');
 			size_t len = e ? (size_t)(e - p) : strlen(p);
 			char one[2 * TL_NAME_MAX], type[2 * TL_NAME_MAX], label[2 * TL_NAME_MAX];
-			const section_kind *kd;
-			section_kind kbuf;   /* a seat section's kind (find_kind) */
+			const tl_pref_section *kd;
+			tl_pref_section kbuf;   /* the section kind (find_kind) */
 			const tl_param *prm;
 			int line = tl_ini_find(sec, "section")->line;
 			if (r->nsections == TL_RANGE_MAX_SECTIONS || len >= sizeof one) {
@@ -400,8 +329,8 @@ tl_range_parse_address(const char *address, tl_range *out, tl_error *err)
 	char file[TL_NAME_MAX], sec[2 * TL_NAME_MAX], type[2 * TL_NAME_MAX],
 		label[2 * TL_NAME_MAX];
 	const char *colon = strchr(address, ':'), *dot;
-	const section_kind *kd;
-	section_kind kbuf;   /* a seat section's kind (find_kind) */
+	const tl_pref_section *kd;
+	tl_pref_section kbuf;   /* the section kind (find_kind) */
 	const tl_param *prm;
 	size_t len;
 
@@ -463,4 +392,43 @@ tl_range_parse_address(const char *address, tl_range *out, tl_error *err)
 		 label);
 	snprintf(out->key[0], sizeof out->key[0], "%s", dot + 1);
 	return TL_OK;
+}
+
+/* ---- any name of a value (paramref.h) ---------------------------------- */
+
+tl_status
+tl_range_parse_name(const char *name, const tl_model *m, const tl_seat *s, tl_range *out,
+		    tl_error *err)
+{
+	tl_paramref ref;
+	tl_status st;
+
+	memset(out, 0, sizeof *out);
+	if (strlen(name) >= TL_NAME_MAX)
+		return tl_error_set(err, TL_ERR_INVALID, "'%s': longer than %d characters", name,
+				    TL_NAME_MAX - 1);
+	st = tl_paramref_parse(name, m, s, &ref, err);
+	if (st != TL_OK)
+		return st;
+	if (ref.p->type != TL_PT_REAL)
+		return tl_error_set(err, TL_ERR_INVALID, "'%s' is a yes/no, not a number to vary",
+				    name);
+	out->file = (tl_range_file)tl_paramref_file(&ref);
+	snprintf(out->name, sizeof out->name, "%s", name);
+	out->nsections = 1;
+	tl_paramref_heading(&ref, m, s, out->section[0], sizeof out->section[0]);
+	snprintf(out->key[0], sizeof out->key[0], "%s", ref.p->key);
+	return TL_OK;
+}
+
+void
+tl_range_canonical(const tl_range *r, const tl_model *m, const tl_seat *s, char *buf,
+		   size_t size)
+{
+	tl_paramref ref;
+
+	buf[0] = '\0';
+	if (tl_paramref_from_section((tl_pref_file)r->file, r->section[0], r->key[0], m, s, &ref,
+				     NULL) == TL_OK)
+		tl_paramref_name(&ref, m, s, buf, size);
 }

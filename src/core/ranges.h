@@ -37,12 +37,14 @@
  * parts, "FILE:SECTION.KEY" (tl_range_parse_address): "seat:backrest.mass",
  * "seat:zone upper.support" (or "zone/upper": no blank to quote),
  * "model:segment head.stiffness", "pulse:delta_v" (the section may be left
- * out for the pulse, which has one).
+ * out for the pulse, which has one).  That address is one of the aliases
+ * of a parameter's name (paramref.h); tl_range_parse_name reads them all.
  */
 #ifndef TL_RANGES_H
 #define TL_RANGES_H
 
 #include "model.h"
+#include "paramref.h"
 #include "pulse.h"
 #include "seat.h"
 #include "status.h"
@@ -51,10 +53,11 @@
 #define TL_RANGE_MAX_SECTIONS 8
 #define TL_RANGE_TEXT_MAX 256
 
+/* The files, numbered as paramref.h numbers them. */
 typedef enum tl_range_file {
-	TL_RANGE_SEAT,
-	TL_RANGE_MODEL,
-	TL_RANGE_PULSE
+	TL_RANGE_SEAT = TL_PREF_FILE_SEAT,
+	TL_RANGE_MODEL = TL_PREF_FILE_MODEL,
+	TL_RANGE_PULSE = TL_PREF_FILE_PULSE
 } tl_range_file;
 
 typedef struct tl_range {
@@ -112,6 +115,22 @@ tl_status tl_range_set_in(const tl_range *r, tl_seat *s, tl_model *m, tl_pulse *
  * exists in the files read is known only when the value is got or set.
  */
 tl_status tl_range_parse_address(const char *address, tl_range *out, tl_error *err);
+
+/*
+ * Any name of one value (paramref.h: the canonical T6.stiffness,
+ * seat.backrest.mass, pulse.delta_v, or an alias, the address above among
+ * them) into *out as tl_range_parse_address does, the section and key
+ * those of its file ("segment upper_torso", "stiffness"), so that two
+ * spellings of one value give the same range but for its name (as
+ * written).  The model m and seat s resolve joints, segments and zones.
+ * Errors as tl_paramref_parse (with "did you mean").
+ */
+tl_status tl_range_parse_name(const char *name, const tl_model *m, const tl_seat *s,
+			      tl_range *out, tl_error *err);
+
+/* The canonical name of a range's first section and key (paramref.h), or "" if unresolved. */
+void tl_range_canonical(const tl_range *r, const tl_model *m, const tl_seat *s, char *buf,
+			size_t size);
 
 /* The name of a range's file kind: "seat", "model" or "pulse". */
 const char *tl_range_file_name(tl_range_file f);

@@ -2,10 +2,13 @@
  * expr_params.c - naming a parameter (expr.h): a model's (JOINT.KEY,
  * SEGMENT.KEY, gravity) and a seat's (seat.KEY, seat.SECTION.KEY with
  * SECTION a section of the seat file or one of its zones); their values in
- * SI, set and named for messages.
+ * SI, set and named for messages.  Every name goes through the core's one
+ * parser of parameter names (core/paramref.h), so a lesson's T6.stiffness
+ * is the parameter `sweep --vary T6.stiffness` varies.
  */
 #include "config.h"
 #include "expr_int.h"
+#include "../core/paramref.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -14,68 +17,52 @@
 /* Seat parameters                                                     */
 /* ------------------------------------------------------------------ */
 
-/* the seat's sections and their tables: seat.h tl_seat_sections, the one list */
-
-static int
-numeric(const tl_param *p)
-{
-	return p && (p->type == TL_PT_REAL || p->type == TL_PT_BOOL);
-}
-
 int
 tl_expr_find_seat_param(const tl_seat *seat, const char *section, const char *key, int *zone,
 			const tl_param **p)
 {
-	const char *sec = section && *section ? section : "seat";
+	char name[4 * TL_NAME_MAX];
+	tl_paramref ref;
+	tl_status st;
 
 	*zone = -1;
-	for (size_t i = 0; i + 1 < tl_seat_nsections; i++) {
-		const tl_seat_section *ss = &tl_seat_sections[i];
-		if (strcmp(ss->type, sec) != 0)
-			continue;
-		*p = tl_params_find(ss->table, *ss->n, key);
-		return numeric(*p) ? 0 : -2;
-	}
-	for (int z = 0; z < seat->nzones; z++)
-		if (strcmp(seat->zone[z].name, sec) == 0) {
-			*zone = z;
-			*p = tl_params_find(tl_zone_params, tl_zone_nparams, key);
-			return numeric(*p) ? 0 : -2;
-		}
-	return -1;
+	if (section && *section)
+		snprintf(name, sizeof name, "seat.%s.%s", section, key);
+	else
+		snprintf(name, sizeof name, "seat.%s", key);
+	st = tl_paramref_parse(name, NULL, seat, &ref, NULL);
+	if (st == TL_ERR_NOTFOUND)
+		return -1;
+	if (st != TL_OK)
+		return -2;
+	*zone = ref.kind == TL_PREF_ZONE ? ref.index : -1;
+	*p = ref.p;
+	return 0;
 }
 
 double
 tl_expr_seat_value(const tl_seat *seat, int zone, const tl_param *p)
 {
-	return tl_param_get_number(p, zone < 0 ? (const void *)seat : (const void *)&seat->zone[zone]);
+	tl_paramref ref = tl_paramref_of_seat(zone, p);
+
+	return tl_paramref_get(&ref, NULL, seat, NULL);
 }
 
 void
 tl_expr_seat_set(tl_seat *seat, int zone, const tl_param *p, double value)
 {
-	tl_param_set_number(p, zone < 0 ? (void *)seat : (void *)&seat->zone[zone], value);
+	tl_paramref ref = tl_paramref_of_seat(zone, p);
+
+	tl_paramref_set(&ref, NULL, seat, NULL, value);
 }
 
 void
 tl_expr_seat_param_name(const tl_seat *seat, int zone, const tl_param *p, char *buf,
 			size_t size)
 {
-	if (zone >= 0) {
-		snprintf(buf, size, "seat.%s.%s", seat->zone[zone].name, p->key);
-		return;
-	}
-	for (size_t i = 0; i + 1 < tl_seat_nsections; i++) {
-		const tl_seat_section *ss = &tl_seat_sections[i];
-		if (p >= ss->table && p < ss->table + *ss->n) {
-			if (i == 0)
-				snprintf(buf, size, "seat.%s", p->key);
-			else
-				snprintf(buf, size, "seat.%s.%s", ss->type, p->key);
-			return;
-		}
-	}
-	snprintf(buf, size, "seat.?.%s", p->key);
+	tl_paramref ref = tl_paramref_of_seat(zone, p);
+
+	tl_paramref_name(&ref, NULL, seat, buf, size);
 }
 
 /* ------------------------------------------------------------------ */
@@ -91,20 +78,31 @@ expr_gravity_param(void)
 double
 tl_expr_param_value(const tl_model *m, int seg, const tl_param *p)
 {
-	return tl_param_get_number(p, seg < 0 ? (const void *)m : (const void *)&m->seg[seg]);
+	tl_paramref ref = tl_paramref_of_model(seg, p);
+
+	return tl_paramref_get(&ref, m, NULL, NULL);
 }
 
 void
 tl_expr_param_set(tl_model *m, int seg, const tl_param *p, double value)
 {
-	tl_param_set_number(p, seg < 0 ? (void *)m : (void *)&m->seg[seg], value);
+	tl_paramref ref = tl_paramref_of_model(seg, p);
+
+	tl_paramref_set(&ref, m, NULL, NULL, value);
 }
 
+/*
+ * The lessons' expressions reach the model's segments and gravity (their
+ * analysis is the segment chain's); the other names paramref.h reads
+ * (limbs, the pelvis, the pulse) are refused here as unknown.
+ */
 int
 tl_expr_find_param(const tl_model *m, const char *name, const char *key, int *seg,
 		   const tl_param **p)
 {
-	int s;
+	char full[4 * TL_NAME_MAX];
+	tl_paramref ref;
+	tl_status st;
 
 	if (key == NULL || *key == '\0') {
 		if (strcmp(name, "gravity") != 0)
@@ -113,32 +111,25 @@ tl_expr_find_param(const tl_model *m, const char *name, const char *key, int *se
 		*p = expr_gravity_param();
 		return 0;
 	}
-	s = tl_model_find_joint(m, name);
-	if (s < 0)
-		s = tl_model_find_segment(m, name);
-	if (s < 0)
+	if (strcmp(name, "seat") == 0 || strcmp(name, "pulse") == 0 || strchr(name, ':'))
 		return -1;
-	*p = tl_params_find(tl_segment_params, tl_segment_nparams, key);
-	if (*p == NULL || ((*p)->type != TL_PT_REAL && (*p)->type != TL_PT_BOOL))
+	snprintf(full, sizeof full, "%s.%s", name, key);
+	st = tl_paramref_parse(full, m, NULL, &ref, NULL);
+	if (st == TL_OK && ref.kind == TL_PREF_SEGMENT) {
+		*seg = ref.index;
+		*p = ref.p;
+		return 0;
+	}
+	if (st == TL_ERR_INVALID && (tl_model_find_joint(m, name) >= 0 ||
+				     tl_model_find_segment(m, name) >= 0))
 		return -2;
-	*seg = s;
-	return 0;
-}
-
-/* Parameters of the joint carry the joint's name, the others the segment's. */
-static int
-joint_key(const tl_param *p)
-{
-	return strcmp(p->key, "stiffness") == 0 || strcmp(p->key, "damping") == 0 ||
-	       strcmp(p->key, "locked") == 0;
+	return -1;
 }
 
 void
 tl_expr_param_name(const tl_model *m, int seg, const tl_param *p, char *buf, size_t size)
 {
-	if (seg < 0)
-		snprintf(buf, size, "%s", p->key);
-	else
-		snprintf(buf, size, "%s.%s", joint_key(p) ? m->seg[seg].joint : m->seg[seg].name,
-			 p->key);
+	tl_paramref ref = tl_paramref_of_model(seg, p);
+
+	tl_paramref_name(&ref, m, NULL, buf, size);
 }
