@@ -330,11 +330,13 @@ TESTS = $(check_PROGRAMS) \
 	tests/clang.sh \
 	tests/user_text.sh \
 	tests/sweep.sh \
+	tests/paramname.sh \
 	tests/sweep_parallel.sh \
 	tests/layers.sh
 EXTRA_DIST += tests/layers.sh
 EXTRA_DIST += tests/parser_cuts.sh tests/lesson_limits.sh tests/messages.sh tests/stdout_full.sh \
-	tests/output_files.sh tests/clang.sh tests/user_text.sh tests/sweep.sh tests/sweep_parallel.sh
+	tests/output_files.sh tests/clang.sh tests/user_text.sh tests/sweep.sh tests/sweep_parallel.sh \
+	tests/paramname.sh
 EXTRA_DIST += tests/cli.sh tests/parser_errors.sh tests/independent.sh tests/lesson.sh \
 	tests/independent_modes.py tests/man.sh tests/lib.sh
 EXTRA_DIST += tests/pulse.sh tests/impact.sh

@@ -181,7 +181,7 @@ expect_status 2 "accept and analyse together"
 # -- bad input: one line, documented status --------------------------------
 run sweep --vary nosuch
 expect_status 2 "unknown name"
-expect_stderr_line "'nosuch' is neither a range of the ranges file nor an address" "unknown name"
+expect_stderr_line "'nosuch' is neither a range of the ranges file nor a parameter's name" "unknown name"
 run sweep --vary seat:backrest.stiff=1:2
 expect_status 2 "unknown key"
 expect_stderr_line "[backrest] has no numeric key 'stiff'" "unknown key"

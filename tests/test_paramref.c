@@ -177,7 +177,7 @@ test_aliases(const tl_model *m, const tl_seat *s)
 		tl_range a, b;
 		tl_error err;
 		char canon[256];
-		CHECK(tl_range_parse_name("T6.stiffness", m, s, &a, &err) == TL_OK &&
+		CHECK(tl_range_parse_name("T6.stiffness", m, s, NULL, &a, &err) == TL_OK &&
 			      tl_range_parse_address("model:segment/upper_torso.stiffness", &b,
 						     &err) == TL_OK,
 		      "range names: %s", err.text);
@@ -185,9 +185,9 @@ test_aliases(const tl_model *m, const tl_seat *s)
 			      strcmp(a.key[0], b.key[0]) == 0,
 		      "T6.stiffness is [%s] %s, the address [%s] %s", a.section[0], a.key[0],
 		      b.section[0], b.key[0]);
-		tl_range_canonical(&b, m, s, canon, sizeof canon);
+		tl_range_canonical(&b, 0, m, s, canon, sizeof canon);
 		CHECK(strcmp(canon, "T6.stiffness") == 0, "the address named '%s'", canon);
-		CHECK(tl_range_parse_name("T6.locked", m, s, &a, &err) == TL_ERR_INVALID,
+		CHECK(tl_range_parse_name("T6.locked", m, s, NULL, &a, &err) == TL_ERR_INVALID,
 		      "a yes/no is no range");
 	}
 }
@@ -225,7 +225,7 @@ test_errors(const tl_model *m, const tl_seat *s)
 	refused(m, s, "pulse.delta_w", TL_ERR_INVALID, "pulse.delta_v");
 	refused(m, s, "seat:backrest.mas", TL_ERR_INVALID, "seat.backrest.mass");
 	refused(m, s, "model:segment/nek.mass", TL_ERR_NOTFOUND, NULL);
-	refused(m, s, "sofa:seat.mass", TL_ERR_NOTFOUND, NULL);
+	refused(m, s, "sofa:seat.mass", TL_ERR_INVALID, NULL);
 	refused(m, s, "completely_unknown", TL_ERR_NOTFOUND, NULL);
 	refused(m, s, "T6.joint", TL_ERR_INVALID, NULL);   /* text, not a number */
 	refused(NULL, s, "T6.stiffness", TL_ERR_NOTFOUND, NULL);

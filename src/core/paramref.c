@@ -459,50 +459,69 @@ numeric_key(const tl_param *table, size_t n, const char *key)
 	return numeric(p) ? p : NULL;
 }
 
-/* FILE:SECTION.KEY */
-static tl_status
-parse_address(const char *name, const char *colon, const tl_model *m, const tl_seat *s,
-	      tl_paramref *ref, tl_error *err)
+tl_status
+tl_paramref_split_address(const char *address, tl_pref_file *file, char *section, size_t ssize,
+			  char *key, size_t ksize, tl_error *err)
 {
-	char file[TL_NAME_MAX], sec[NAME_BUF], why[TL_ERROR_MAX];
-	const char *dot;
-	tl_pref_file f;
-	tl_error e;
-	size_t len = (size_t)(colon - name);
+	const char *colon = strchr(address, ':'), *dot;
+	char f[TL_NAME_MAX];
+	size_t len;
 
-	if (len >= sizeof file)
-		len = sizeof file - 1;
-	memcpy(file, name, len);
-	file[len] = '\0';
-	if (strcmp(file, "seat") == 0)
-		f = TL_PREF_FILE_SEAT;
-	else if (strcmp(file, "model") == 0)
-		f = TL_PREF_FILE_MODEL;
-	else if (strcmp(file, "pulse") == 0)
-		f = TL_PREF_FILE_PULSE;
+	if (colon == NULL || (size_t)(colon - address) >= sizeof f)
+		return tl_error_set(err, TL_ERR_INVALID, "'%s': not an address FILE:SECTION.KEY",
+				    address);
+	memcpy(f, address, (size_t)(colon - address));
+	f[colon - address] = '\0';
+	if (strcmp(f, "seat") == 0)
+		*file = TL_PREF_FILE_SEAT;
+	else if (strcmp(f, "model") == 0)
+		*file = TL_PREF_FILE_MODEL;
+	else if (strcmp(f, "pulse") == 0)
+		*file = TL_PREF_FILE_PULSE;
 	else
-		return tl_error_set(err, TL_ERR_NOTFOUND,
-				    "'%s': the file must be seat, model or pulse, not '%s'", name,
-				    file);
+		return tl_error_set(err, TL_ERR_INVALID,
+				    "'%s': the file must be seat, model or pulse, not '%s'", address,
+				    f);
 	dot = strrchr(colon + 1, '.');
-	if (dot == NULL && f == TL_PREF_FILE_PULSE) {
-		snprintf(sec, sizeof sec, "pulse");
+	if (dot == NULL && *file == TL_PREF_FILE_PULSE) {
+		snprintf(section, ssize, "pulse");
 		dot = colon;
 	} else if (dot == NULL) {
-		return tl_error_set(err, TL_ERR_INVALID, "'%s': no .KEY after the section", name);
+		return tl_error_set(err, TL_ERR_INVALID, "'%s': no .KEY after the section", address);
 	} else {
 		len = (size_t)(dot - colon - 1);
-		if (len >= sizeof sec)
-			len = sizeof sec - 1;
-		memcpy(sec, colon + 1, len);
-		sec[len] = '\0';
+		if (len >= ssize)
+			return tl_error_set(err, TL_ERR_INVALID, "'%s': section too long", address);
+		memcpy(section, colon + 1, len);
+		section[len] = '\0';
+		for (char *q = section; *q; q++)
+			if (*q == '/')
+				*q = ' ';
 	}
-	if (tl_paramref_from_section(f, sec, dot + 1, m, s, ref, &e) != TL_OK) {
+	if (strlen(dot + 1) >= ksize)
+		return tl_error_set(err, TL_ERR_INVALID, "'%s': key too long", address);
+	snprintf(key, ksize, "%s", dot + 1);
+	return TL_OK;
+}
+
+/* FILE:SECTION.KEY */
+static tl_status
+parse_address(const char *name, const tl_model *m, const tl_seat *s, tl_paramref *ref,
+	      tl_error *err)
+{
+	char sec[NAME_BUF], key[TL_NAME_MAX], why[TL_ERROR_MAX];
+	tl_pref_file f;
+	tl_error e;
+	tl_status st = tl_paramref_split_address(name, &f, sec, sizeof sec, key, sizeof key, err);
+
+	if (st != TL_OK)
+		return st;
+	if (tl_paramref_from_section(f, sec, key, m, s, ref, &e) != TL_OK) {
 		snprintf(why, sizeof why, "%s", e.text);
 		return refuse(name, m, s, TL_ERR_INVALID, why, err);
 	}
 	if (!tl_paramref_exists(ref, m, s)) {
-		snprintf(why, sizeof why, "the %s has no [%s]", file, sec);
+		snprintf(why, sizeof why, "the %s has no [%s]", tl_paramref_file_name(f), sec);
 		return refuse(name, m, s, TL_ERR_NOTFOUND, why, err);
 	}
 	return TL_OK;
@@ -551,7 +570,7 @@ tl_paramref_parse(const char *name, const tl_model *m, const tl_seat *s, tl_para
 	if (strlen(name) >= NAME_BUF)
 		return tl_error_set(err, TL_ERR_INVALID, "'%.40s...': too long a name", name);
 	if (colon != NULL)
-		return parse_address(name, colon, m, s, ref, err);
+		return parse_address(name, m, s, ref, err);
 	if (parse_label(name, m, ref))
 		return TL_OK;
 	if (dot == NULL) {
@@ -561,8 +580,8 @@ tl_paramref_parse(const char *name, const tl_model *m, const tl_seat *s, tl_para
 		if (ref->p != NULL)
 			return TL_OK;
 		return refuse(name, m, s, TL_ERR_NOTFOUND,
-			      "not a parameter (JOINT.KEY, SEGMENT.KEY, seat.SECTION.KEY, "
-			      "pulse.KEY or a model key such as gravity)",
+			      "not a parameter's name (JOINT.KEY, SEGMENT.KEY, seat.SECTION.KEY, "
+			      "pulse.KEY, a model key such as gravity, or FILE:SECTION.KEY)",
 			      err);
 	}
 	len = (size_t)(dot - name);

@@ -122,6 +122,15 @@ tl_status tl_paramref_from_section(tl_pref_file file, const char *section, const
 				   tl_error *err);
 
 /*
+ * Split an alias "FILE:SECTION.KEY" into its file, the section heading
+ * ('/' read as a blank: "zone upper") and the key; "pulse:KEY" has the
+ * section "pulse".  Nothing is looked up.  Errors TL_ERR_INVALID (no ':',
+ * an unknown file, no .KEY, too long a part).
+ */
+tl_status tl_paramref_split_address(const char *address, tl_pref_file *file, char *section,
+				    size_t ssize, char *key, size_t ksize, tl_error *err);
+
+/*
  * The canonical name (buf gets "" if the reference's segment, limb or zone
  * is not in m or s).  The application and the lessons show this one.
  */

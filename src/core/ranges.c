@@ -9,6 +9,7 @@
 #include "ini.h"
 #include "paramref.h"
 #include "params.h"
+#include "suggest.h"
 
 #include <stddef.h>
 #include <stdio.h>
@@ -326,79 +327,46 @@ tl_ranges_read(const char *path, tl_ranges *out, tl_error *err)
 tl_status
 tl_range_parse_address(const char *address, tl_range *out, tl_error *err)
 {
-	char file[TL_NAME_MAX], sec[2 * TL_NAME_MAX], type[2 * TL_NAME_MAX],
+	char sec[2 * TL_NAME_MAX], key[TL_NAME_MAX], type[2 * TL_NAME_MAX],
 		label[2 * TL_NAME_MAX];
-	const char *colon = strchr(address, ':'), *dot;
-	const tl_pref_section *kd;
-	tl_pref_section kbuf;   /* the section kind (find_kind) */
-	const tl_param *prm;
-	size_t len;
+	tl_pref_file file;
+	tl_paramref ref;
+	tl_error why;
+	tl_status st;
 
 	memset(out, 0, sizeof *out);
 	if (strlen(address) >= TL_NAME_MAX)
 		return tl_error_set(err, TL_ERR_INVALID, "'%s': longer than %d characters",
 				    address, TL_NAME_MAX - 1);
-	if (colon == NULL || (size_t)(colon - address) >= sizeof file)
+	if (strchr(address, ':') == NULL)
 		return tl_error_set(err, TL_ERR_INVALID,
 				    "'%s' is neither a range of the ranges file nor an address "
 				    "FILE:SECTION.KEY (seat:backrest.mass, pulse:delta_v)",
 				    address);
-	memcpy(file, address, (size_t)(colon - address));
-	file[colon - address] = '\0';
-	if (strcmp(file, "seat") == 0)
-		out->file = TL_RANGE_SEAT;
-	else if (strcmp(file, "model") == 0)
-		out->file = TL_RANGE_MODEL;
-	else if (strcmp(file, "pulse") == 0)
-		out->file = TL_RANGE_PULSE;
-	else
-		return tl_error_set(err, TL_ERR_INVALID,
-				    "'%s': the file must be seat, model or pulse, not '%s'", address,
-				    file);
-	dot = strrchr(colon + 1, '.');
-	if (dot == NULL && out->file == TL_RANGE_PULSE) {
-		snprintf(sec, sizeof sec, "pulse");
-		dot = colon;
-	} else if (dot == NULL) {
-		return tl_error_set(err, TL_ERR_INVALID, "'%s': no .KEY after the section", address);
-	} else {
-		len = (size_t)(dot - colon - 1);
-		if (len >= sizeof sec)
-			len = sizeof sec - 1;
-		memcpy(sec, colon + 1, len);
-		sec[len] = '\0';
-		for (char *q = sec; *q; q++)
-			if (*q == '/')
-				*q = ' ';
-	}
+	st = tl_paramref_split_address(address, &file, sec, sizeof sec, key, sizeof key, err);
+	if (st != TL_OK)
+		return st;
+	/* the table and key are checked here, the label's section when got or set */
+	if (tl_paramref_from_section(file, sec, key, NULL, NULL, &ref, &why) != TL_OK)
+		return tl_error_set(err, TL_ERR_INVALID, "'%s': %s", address, why.text);
 	split_section(sec, type, label, sizeof type);
-	kd = find_kind(out->file, type, &kbuf);
-	if (kd == NULL)
-		return tl_error_set(err, TL_ERR_INVALID, "'%s': a %s file has no [%s] section",
-				    address, file, type);
-	if (strlen(dot + 1) >= TL_NAME_MAX)
-		return tl_error_set(err, TL_ERR_INVALID, "'%s': key too long", address);
-	prm = tl_params_find(kd->table, *kd->n, dot + 1);
-	if (prm == NULL || prm->type != TL_PT_REAL)
+	if (ref.p->type != TL_PT_REAL)
 		return tl_error_set(err, TL_ERR_INVALID, "'%s': [%s] has no numeric key '%s'",
-				    address, type, dot + 1);
-	if (kd->labelled != (label[0] != '\0'))
-		return tl_error_set(err, TL_ERR_INVALID, "'%s': [%s] %s", address, type,
-				    kd->labelled ? "needs a label (zone upper, segment head)"
-						 : "takes no label");
+				    address, type, key);
+	out->file = (tl_range_file)file;
 	snprintf(out->name, sizeof out->name, "%s", address);
 	out->nsections = 1;
 	snprintf(out->section[0], sizeof out->section[0], "%s%s%s", type, label[0] ? " " : "",
 		 label);
-	snprintf(out->key[0], sizeof out->key[0], "%s", dot + 1);
+	snprintf(out->key[0], sizeof out->key[0], "%s", key);
 	return TL_OK;
 }
 
 /* ---- any name of a value (paramref.h) ---------------------------------- */
 
 tl_status
-tl_range_parse_name(const char *name, const tl_model *m, const tl_seat *s, tl_range *out,
-		    tl_error *err)
+tl_range_parse_name(const char *name, const tl_model *m, const tl_seat *s,
+		    const tl_ranges *known, tl_range *out, tl_error *err)
 {
 	tl_paramref ref;
 	tl_status st;
@@ -408,6 +376,30 @@ tl_range_parse_name(const char *name, const tl_model *m, const tl_seat *s, tl_ra
 		return tl_error_set(err, TL_ERR_INVALID, "'%s': longer than %d characters", name,
 				    TL_NAME_MAX - 1);
 	st = tl_paramref_parse(name, m, s, &ref, err);
+	if (st == TL_ERR_NOTFOUND && strpbrk(name, ".:(") == NULL) {
+		/* a bare word: a range's name misspelt, or a model key */
+		tl_suggest near;
+		tl_suggest_init(&near, name);
+		for (int i = 0; known != NULL && i < known->n; i++)
+			tl_suggest_offer(&near, known->r[i].name);
+		if (tl_suggest_best(&near) != NULL)
+			return tl_error_set(err, st,
+					    "'%s' is neither a range of the ranges file nor a "
+					    "parameter's name; did you mean '%s'?",
+					    name, tl_suggest_best(&near));
+		{
+			/* paramref's own suggestion (a model key), if it made one */
+			char mean[TL_ERROR_MAX] = "";
+			const char *d = err ? strstr(err->text, "; did you mean") : NULL;
+			if (d != NULL)
+				snprintf(mean, sizeof mean, "%s", d);
+			return tl_error_set(err, st,
+					    "'%s' is neither a range of the ranges file nor a "
+					    "parameter's name (T6.stiffness, seat.backrest.mass, "
+					    "pulse.delta_v, seat:backrest.mass)%s",
+					    name, mean);
+		}
+	}
 	if (st != TL_OK)
 		return st;
 	if (ref.p->type != TL_PT_REAL)
@@ -422,13 +414,14 @@ tl_range_parse_name(const char *name, const tl_model *m, const tl_seat *s, tl_ra
 }
 
 void
-tl_range_canonical(const tl_range *r, const tl_model *m, const tl_seat *s, char *buf,
-		   size_t size)
+tl_range_canonical(const tl_range *r, int which, const tl_model *m, const tl_seat *s,
+		   char *buf, size_t size)
 {
 	tl_paramref ref;
 
 	buf[0] = '\0';
-	if (tl_paramref_from_section((tl_pref_file)r->file, r->section[0], r->key[0], m, s, &ref,
-				     NULL) == TL_OK)
+	if (which >= 0 && which < r->nsections &&
+	    tl_paramref_from_section((tl_pref_file)r->file, r->section[which], r->key[which], m,
+				     s, &ref, NULL) == TL_OK)
 		tl_paramref_name(&ref, m, s, buf, size);
 }

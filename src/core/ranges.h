@@ -123,14 +123,21 @@ tl_status tl_range_parse_address(const char *address, tl_range *out, tl_error *e
  * those of its file ("segment upper_torso", "stiffness"), so that two
  * spellings of one value give the same range but for its name (as
  * written).  The model m and seat s resolve joints, segments and zones.
- * Errors as tl_paramref_parse (with "did you mean").
+ * Errors as tl_paramref_parse (with "did you mean"); a bare word that is
+ * no parameter is said to be neither one nor a range's name, and the
+ * ranges of known (NULL: none) are offered as what was meant.  It does not
+ * look the name up in known: a caller looks for its ranges first.
  */
 tl_status tl_range_parse_name(const char *name, const tl_model *m, const tl_seat *s,
-			      tl_range *out, tl_error *err);
+			      const tl_ranges *known, tl_range *out, tl_error *err);
 
-/* The canonical name of a range's first section and key (paramref.h), or "" if unresolved. */
-void tl_range_canonical(const tl_range *r, const tl_model *m, const tl_seat *s, char *buf,
-			size_t size);
+/*
+ * The canonical name (paramref.h) of the value in section `which` of r
+ * ("T6.stiffness" for [segment upper_torso] stiffness), or "" when m or s
+ * has no such section.
+ */
+void tl_range_canonical(const tl_range *r, int which, const tl_model *m, const tl_seat *s,
+			char *buf, size_t size);
 
 /* The name of a range's file kind: "seat", "model" or "pulse". */
 const char *tl_range_file_name(tl_range_file f);
