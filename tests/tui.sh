@@ -41,11 +41,11 @@ expect_screen "? help" "start: the status line"
 
 # edit the stiffness of T11 (third row): type it
 keys Down Down Enter
-expect_screen "k(T11) [N m/rad] =" "Enter opens the value"
+expect_screen "T11.stiffness [N m/rad] =" "Enter opens the value"
 type_text "1400"
 keys Enter
-expect_screen "k(T11) 700 -> 1400 N m/rad" "the edit is reported"
-expect_screen " $F2_EDITED " "k(T11) = 1400 moves mode 2 to $F2_EDITED Hz"
+expect_screen "T11.stiffness 700 -> 1400 N m/rad" "the edit is reported"
+expect_screen " $F2_EDITED " "T11.stiffness = 1400 moves mode 2 to $F2_EDITED Hz"
 expect_screen "[modified]" "the title says modified"
 
 # a value the parameter table refuses, shown in place, nothing changed
@@ -59,23 +59,23 @@ expect_screen " $F2_EDITED " "the refused value changed nothing"
 
 # +1 % and undo
 keys +
-expect_screen "k(T11) 1400 -> 1414 N m/rad" "+ nudges by 1 %"
+expect_screen "T11.stiffness 1400 -> 1414 N m/rad" "+ nudges by 1 %"
 keys u
-expect_screen "undone: k(T11) 1400 -> 1414" "u undoes"
+expect_screen "undone: T11.stiffness 1400 -> 1414" "u undoes"
 expect_screen " $F2_EDITED " "undo brings mode 2 back"
 
 # the steps are inverse: PgUp then PgDn, + then -, come back to 1400
 keys PPage
-expect_screen "k(T11) 1400 -> 1540 N m/rad" "PgUp nudges by 10 %"
+expect_screen "T11.stiffness 1400 -> 1540 N m/rad" "PgUp nudges by 10 %"
 keys NPage
-expect_screen "k(T11) 1540 -> 1400 N m/rad" "PgDn after PgUp comes back (x 1.1 / 1.1)"
+expect_screen "T11.stiffness 1540 -> 1400 N m/rad" "PgDn after PgUp comes back (x 1.1 / 1.1)"
 keys +
-expect_screen "k(T11) 1400 -> 1414 N m/rad" "+ again"
+expect_screen "T11.stiffness 1400 -> 1414 N m/rad" "+ again"
 keys -
-expect_screen "k(T11) 1414 -> 1400 N m/rad" "- after + comes back (x 1.01 / 1.01)"
+expect_screen "T11.stiffness 1414 -> 1400 N m/rad" "- after + comes back (x 1.01 / 1.01)"
 expect_screen " $F2_EDITED " "back at 1400: mode 2 as before"
 keys u u u u
-expect_screen "undone: k(T11) 1400 -> 1540" "the four steps undone"
+expect_screen "undone: T11.stiffness 1400 -> 1540" "the four steps undone"
 
 # gravity off, a lock, reset to the file: each against `torsolab modes`
 F2_NOGRAV=$("$TORSOLAB" modes --csv --gravity off -m "$TMPD/k1400.ini" |
@@ -89,17 +89,17 @@ keys g
 expect_screen "gravity stiffness on" "g switches it on again"
 expect_screen " $F2_EDITED " "with gravity mode 2 is back"
 keys Space
-expect_screen "T11 locked" "Space locks T11"
+expect_screen "T11.locked = yes" "Space locks T11"
 expect_screen " $F2_LOCKED " "T11 locked: mode 2 at $F2_LOCKED Hz (modes --lock T11)"
 keys Space
-expect_screen "T11 unlocked" "Space unlocks it"
+expect_screen "T11.locked = no" "Space unlocks it"
 keys R
 expect_screen "reset to the file" "R resets"
 expect_screen " $F2 " "after the reset mode 2 is at the file's $F2 Hz"
 expect_no_screen "[modified]" "after the reset nothing is modified"
 keys u
 expect_screen "undone: reset to the file" "the reset is undone"
-expect_screen " $F2_EDITED " "undoing the reset brings k(T11) = 1400 back"
+expect_screen " $F2_EDITED " "undoing the reset brings T11.stiffness = 1400 back"
 
 # resize: a wider layout shows more columns; too small; back
 tm resize-window -x 120 -y 40
@@ -192,7 +192,7 @@ expect_usable_shell "after a plain quit"
 start_app
 expect_screen "jnt segment" "third start"
 keys +
-expect_screen "k(S2) 2000 -> 2020" "an edit before the signal"
+expect_screen "S2.stiffness 2000 -> 2020" "an edit before the signal"
 pid=$(app_pid)
 checks=$((checks + 1))
 if [ -n "$pid" ]; then
@@ -219,7 +219,7 @@ expect_screen "Load them?" "the recovery question before Ctrl-C"
 keys Escape
 expect_no_screen "Load them?" "Esc puts the question off"
 keys j +
-expect_screen "k(L3) 1500 -> 1515" "an edit before Ctrl-C"
+expect_screen "L3.stiffness 1500 -> 1515" "an edit before Ctrl-C"
 keys C-c
 # the shell abandons the rest of the command line when its job dies of
 # SIGINT (so no rc= line): ask it for the status
@@ -261,7 +261,7 @@ expect_screen "rc=0" "quit"
 start_app
 expect_screen "jnt segment" "fourth start"
 keys Down +
-expect_screen "k(L3) 1500 -> 1515" "an edit before SIGHUP"
+expect_screen "L3.stiffness 1500 -> 1515" "an edit before SIGHUP"
 kill -HUP "$(app_pid)"
 expect_screen "rc=129" "SIGHUP ends it"
 checks=$((checks + 1))
@@ -372,7 +372,7 @@ cmp -s "$TMPD/g-figure.dat" "$TMPD/cli-fig/torsolab-impact.dat" ||
 keys Escape
 expect_screen "jnt segment" "Esc goes back to the main screen"
 keys PPage
-expect_screen "k(S2) " "an edit of k(S2) (+10 %)"
+expect_screen "S2.stiffness " "an edit of S2.stiffness (+10 %)"
 keys r
 expect_screen "flexible and rigid torso, run in" "r refreshes after the edit" 30
 keys Escape s C-u

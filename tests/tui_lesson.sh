@@ -55,7 +55,7 @@ expect_screen "Lesson 1: One joint, one mode" "the lesson's text is shown"
 expect_screen "Task 1 of 3" "the task panel"
 expect_screen "task 1/3: open" "the task is open"
 expect_screen "f(1) is $F1_3" "the task panel's check shows f(1) = $F1_3"
-expect_screen "k(T1) = $K1 N m/rad [task: yours]" "the edit line says the task lets k(T1) change"
+expect_screen "T1.stiffness = $K1 N m/rad [task: yours]" "the edit line says the task lets k(T1) change"
 # scroll the text down to the formula beside the eigensolver
 checks=$((checks + 1))
 n=0
@@ -69,7 +69,7 @@ wait_for "the eigensolver: f(1) = $F1_4 Hz" 2 ||
 
 # a wrong edit, then check: a try is counted and the first hint shown
 keys +
-expect_screen "k(T1) $K1 -> " "+ nudges k(T1)"
+expect_screen "T1.stiffness $K1 -> " "+ nudges k(T1)"
 keys c
 expect_screen "not yet (try 1)" "c counts a wrong try"
 expect_screen "Hint 1: f follows the square" "c shows the first hint"
@@ -80,7 +80,7 @@ expect_screen "task 1/3: open" "still open"
 keys A
 expect_screen "task 1/3: met" "A applies the reference solution: the task is met"
 expect_screen "ok: f(1) is 1.3," "the check holds"
-expect_screen "k(T1) = $K1_SHOWN N m/rad" "k(T1) is the solved value of lesson 1 --eval --after 1"
+expect_screen "T1.stiffness = $K1_SHOWN N m/rad" "T1.stiffness is the solved value of lesson 1 --eval --after 1"
 expect_screen "task 1 met" "the status line says so"
 
 # an edit the task does not allow: the mass
@@ -175,7 +175,7 @@ expect_screen "Task 1 of 3" "lesson 1 again"
 keys ']'
 expect_screen "task 2/3: open" "task 2 before the signal"
 keys +
-expect_screen "k(T1) $K1 -> " "an edit in task 2 before the signal"
+expect_screen "T1.stiffness $K1 -> " "an edit in task 2 before the signal"
 kill -TERM "$(app_pid)"
 expect_screen "rc=143" "SIGTERM ends it"
 expect_screen "unsaved edits kept in $RECOVERY" "it says where the work is"

@@ -36,7 +36,7 @@ sig_case() {
 	start_app
 	expect_screen "jnt segment" "start before $1"
 	keys +
-	expect_screen "k(S2) 2000 -> 2020" "an edit before $1"
+	expect_screen "S2.stiffness 2000 -> 2020" "an edit before $1"
 	if [ "$1" = SIGQUIT ]; then
 		keys 'C-\'
 	else
@@ -64,7 +64,7 @@ pid=$(app_pid)
 checks=$((checks + 1))
 [ -n "$pid" ] && kill -s PIPE "$pid" || fail "SIGPIPE: no torsolab process to signal"
 keys +
-expect_screen "k(S2) 2000 -> 2020" "after SIGPIPE the keys still act"
+expect_screen "S2.stiffness 2000 -> 2020" "after SIGPIPE the keys still act"
 keys q
 expect_screen "Quit and lose them?" "after SIGPIPE q still asks"
 keys y

@@ -13,7 +13,7 @@ start_pane 100 32
 start_app
 expect_screen "jnt segment" "start"
 keys +
-expect_screen "k(S2) 2000 -> 2020" "an edit"
+expect_screen "S2.stiffness 2000 -> 2020" "an edit"
 keys q
 expect_screen "Quit and lose them?" "q with an edit asks"
 keys s
@@ -31,7 +31,7 @@ expect_usable_shell "after save-then-quit"
 start_app
 expect_screen "jnt segment" "start again"
 keys +
-expect_screen "k(S2) 2000 -> 2020" "an edit again"
+expect_screen "S2.stiffness 2000 -> 2020" "an edit again"
 keys q s
 expect_screen "Save to:" "s: where to save, again"
 keys Escape
@@ -110,7 +110,7 @@ cp "$MODEL" "$TMPD/own.ini"
 start_app -m "$TMPD/own.ini"
 expect_screen "own.ini" "the model opened from own.ini"
 keys +
-expect_screen "k(S2) 2000 -> 2020" "an edit of own.ini"
+expect_screen "S2.stiffness 2000 -> 2020" "an edit of own.ini"
 keys s
 expect_screen "Save to: $TMPD/own.ini" "s offers the open file"
 keys Enter
@@ -124,7 +124,7 @@ grep -q '^stiffness = 2020.*initial guess' "$TMPD/own.ini" &&
 	fail "the edited k(S2) still says it is the initial guess"
 cp "$MODEL" "$TMPD/other.ini"
 keys +
-expect_screen "k(S2) 2020 -> 2040" "another edit"
+expect_screen "S2.stiffness 2020 -> 2040" "another edit"
 keys s C-u
 type_text "$TMPD/other.ini"
 keys Enter

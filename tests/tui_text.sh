@@ -21,7 +21,7 @@ for size in "80 24" "100 32"; do
 	start_app
 	expect_screen "jnt segment" "$1x$2: start"
 	keys +
-	expect_screen "k(S2) 2000 -> 2020" "$1x$2: an edit"
+	expect_screen "S2.stiffness 2000 -> 2020" "$1x$2: an edit"
 	keys q
 	expect_screen "Quit and lose them?" "$1x$2: q asks"
 	checks=$((checks + 1))
@@ -86,7 +86,7 @@ start_pane 100 32
 start_app
 expect_screen "jnt segment" "start for the recovery question"
 keys +
-expect_screen "k(S2) 2000 -> 2020" "an edit to keep"
+expect_screen "S2.stiffness 2000 -> 2020" "an edit to keep"
 kill -TERM "$(app_pid)"
 expect_screen "rc=143" "SIGTERM"
 start_app

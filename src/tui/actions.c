@@ -146,7 +146,9 @@ tui_act_lock(tui_app *app, int key)
 
 	(void)key;
 	s->locked = !s->locked;
-	snprintf(what, sizeof what, "%s %s", s->joint, s->locked ? "locked" : "unlocked");
+	tui_edit_describe_param(what, sizeof what, &app->model, app->row,
+				tl_params_find(tl_segment_params, tl_segment_nparams, "locked"),
+				!s->locked, s->locked);
 	return edited(app, what);
 }
 

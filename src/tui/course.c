@@ -8,6 +8,7 @@
 #include "files.h"
 #include "view.h"
 #include "../lesson/expr.h"
+#include "../core/paramref.h"
 #include "../core/fileio.h"
 #include "../core/strbuf.h"
 
@@ -747,25 +748,24 @@ line_add(tl_strbuf *b, const char *tag, const char *name, double v)
 static void
 model_diff(tl_strbuf *b, const char *tag, const tl_model *from, const tl_model *to)
 {
-	char name[2 * TL_NAME_MAX];
+	tl_paramref refs[TL_MAX_SEGMENTS * 32 + 64];
+	int n = tl_paramref_list(from, NULL, refs, (int)(sizeof refs / sizeof refs[0]));
+	char name[3 * TL_NAME_MAX];
 
-	if (from->gravity != to->gravity)
-		line_add(b, tag, "gravity", from->gravity);
-	if (!from->gravity_stiffness != !to->gravity_stiffness)
-		line_add(b, tag, "gravity_stiffness", from->gravity_stiffness);
-	for (int s = 0; s < from->nseg && s < to->nseg; s++)
-		for (size_t i = 0; i < tl_segment_nparams; i++) {
-			const tl_param *p = &tl_segment_params[i];
-			double a, z;
-			if (p->type != TL_PT_REAL && p->type != TL_PT_BOOL)
-				continue;
-			a = tl_expr_param_value(from, s, p);
-			z = tl_expr_param_value(to, s, p);
-			if (a != z) {
-				tl_expr_param_name(from, s, p, name, sizeof name);
-				line_add(b, tag, name, a);
-			}
+	/* the model's keys and its segments' (the editable state; paramref.h names them) */
+	for (int i = 0; i < n && i < (int)(sizeof refs / sizeof refs[0]); i++) {
+		double a, z;
+		if (refs[i].kind != TL_PREF_MODEL && refs[i].kind != TL_PREF_SEGMENT)
+			continue;
+		if (refs[i].kind == TL_PREF_SEGMENT && refs[i].index >= to->nseg)
+			continue;
+		a = tl_paramref_get(&refs[i], from, NULL, NULL);
+		z = tl_paramref_get(&refs[i], to, NULL, NULL);
+		if (a != z) {
+			tl_paramref_name(&refs[i], from, NULL, name, sizeof name);
+			line_add(b, tag, name, a);
 		}
+	}
 }
 
 static void
@@ -893,34 +893,18 @@ static void
 set_model_value(void *ctx, const char *v)
 {
 	struct model_ctx *mc = ctx;
-	char name[3 * TL_NAME_MAX], *dot;
-	const tl_param *p;
+	char name[3 * TL_NAME_MAX];
+	tl_paramref ref;
 	double x;
-	int seg;
 
-	if (split_value(v, name, sizeof name, &x) != 0) {
+	/* the names model_diff wrote, read by the one parser of names (paramref.h) */
+	if (split_value(v, name, sizeof name, &x) != 0 ||
+	    tl_paramref_parse(name, mc->m, NULL, &ref, NULL) != TL_OK ||
+	    (ref.kind != TL_PREF_MODEL && ref.kind != TL_PREF_SEGMENT)) {
 		mc->bad++;
 		return;
 	}
-	if (strcmp(name, "gravity") == 0) {
-		mc->m->gravity = x;
-		return;
-	}
-	if (strcmp(name, "gravity_stiffness") == 0) {
-		mc->m->gravity_stiffness = x != 0.0;
-		return;
-	}
-	dot = strchr(name, '.');
-	if (dot == NULL) {
-		mc->bad++;
-		return;
-	}
-	*dot = '\0';
-	if (tl_expr_find_param(mc->m, name, dot + 1, &seg, &p) != 0 || seg < 0) {
-		mc->bad++;
-		return;
-	}
-	tl_expr_param_set(mc->m, seg, p, x);
+	tl_paramref_set(&ref, mc->m, NULL, NULL, x);
 }
 
 struct seat_ctx {
@@ -932,28 +916,16 @@ static void
 set_seat_value(void *ctx, const char *v)
 {
 	struct seat_ctx *sc = ctx;
-	char name[3 * TL_NAME_MAX], *sec, *key;
-	const tl_param *p;
+	char name[3 * TL_NAME_MAX];
+	tl_paramref ref;
 	double x;
-	int zone;
 
-	if (split_value(v, name, sizeof name, &x) != 0 || strncmp(name, "seat.", 5) != 0) {
+	if (split_value(v, name, sizeof name, &x) != 0 || strncmp(name, "seat.", 5) != 0 ||
+	    tl_paramref_parse(name, NULL, sc->s, &ref, NULL) != TL_OK) {
 		sc->bad++;
 		return;
 	}
-	sec = name + 5;
-	key = strchr(sec, '.');
-	if (key) {
-		*key++ = '\0';
-	} else {
-		key = sec;
-		sec = (char *)"";
-	}
-	if (tl_expr_find_seat_param(sc->s, sec, key, &zone, &p) != 0) {
-		sc->bad++;
-		return;
-	}
-	tl_expr_seat_set(sc->s, zone, p, x);
+	tl_paramref_set(&ref, NULL, sc->s, NULL, x);
 }
 
 int

@@ -3,25 +3,28 @@
  */
 #include "config.h"
 #include "edit.h"
+#include "../core/paramref.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 /*
- * What the screen calls each editable key, and which sensitivity of the
- * modal module belongs to it.  A key missing here still gets a column,
+ * Which sensitivity of the modal module belongs to each editable key, in
+ * the order the columns come first.  A column's head is the key's label
+ * (paramref.h tl_paramref_symbol: "k", "J"), its owner the joint for a
+ * joint's key (TL_PF_JOINT); a key missing here still gets a column,
  * headed by its name, without a sensitivity.
  */
 static const struct {
-	const char *key, *sym;
-	int joint, sens;
+	const char *key;
+	int sens;
 } known[] = {
-	{ "stiffness", "k", 1, TL_SENS_STIFFNESS },
-	{ "damping", "c", 1, TL_SENS_DAMPING },
-	{ "locked", "lock", 1, -1 },
-	{ "mass", "m", 0, TL_SENS_MASS },
-	{ "inertia", "J", 0, TL_SENS_INERTIA },
+	{ "stiffness", TL_SENS_STIFFNESS },
+	{ "damping", TL_SENS_DAMPING },
+	{ "locked", -1 },
+	{ "mass", TL_SENS_MASS },
+	{ "inertia", TL_SENS_INERTIA },
 };
 
 int
@@ -36,8 +39,8 @@ tui_columns(tui_column *cols, int max)
 		    (p->type != TL_PT_REAL && p->type != TL_PT_BOOL))
 			continue;
 		cols[n].p = p;
-		cols[n].sym = known[k].sym;
-		cols[n].joint = known[k].joint;
+		cols[n].sym = tl_paramref_symbol(p) ? tl_paramref_symbol(p) : p->key;
+		cols[n].joint = (p->flags & TL_PF_JOINT) != 0;
 		cols[n].sens = p->type == TL_PT_REAL ? known[k].sens : -1;
 		n++;
 	}
@@ -52,8 +55,8 @@ tui_columns(tui_column *cols, int max)
 		if (seen)
 			continue;
 		cols[n].p = p;
-		cols[n].sym = p->key;
-		cols[n].joint = 0;
+		cols[n].sym = tl_paramref_symbol(p) ? tl_paramref_symbol(p) : p->key;
+		cols[n].joint = (p->flags & TL_PF_JOINT) != 0;
 		cols[n].sens = -1;
 		n++;
 	}
@@ -261,14 +264,24 @@ tui_history_undo_steps(const tui_history *h)
 }
 
 void
+tui_edit_describe_param(char *buf, size_t size, const tl_model *m, int s, const tl_param *p,
+			double before, double after)
+{
+	char name[3 * TL_NAME_MAX];
+	tl_paramref ref = tl_paramref_of_model(s, p);
+
+	/* the parameter's canonical name (paramref.h), as a lesson or sweep --vary writes it */
+	tl_paramref_name(&ref, m, NULL, name, sizeof name);
+	if (p->type == TL_PT_BOOL)
+		snprintf(buf, size, "%s = %s", name, after != 0.0 ? "yes" : "no");
+	else
+		snprintf(buf, size, "%s %.4g -> %.4g%s%s", name, before, after, p->unit[0] ? " " : "",
+			 p->unit);
+}
+
+void
 tui_edit_describe(char *buf, size_t size, const tl_model *m, int s, const tui_column *col,
 		  double before, double after)
 {
-	const char *owner = col->joint ? m->seg[s].joint : m->seg[s].name;
-
-	if (col->p->type == TL_PT_BOOL)
-		snprintf(buf, size, "%s %s", owner, after != 0.0 ? "locked" : "unlocked");
-	else
-		snprintf(buf, size, "%s(%s) %.4g -> %.4g%s%s", col->sym, owner, before, after,
-			 col->p->unit[0] ? " " : "", col->p->unit);
+	tui_edit_describe_param(buf, size, m, s, col->p, before, after);
 }

@@ -44,8 +44,8 @@ double tui_nudge_factor(double step);
 
 typedef struct tui_column {
 	const tl_param *p;   /* the core table entry */
-	const char *sym;     /* column head: "k", "c", "lock", "m", "J" */
-	int joint;           /* 1: a property of the segment's lower joint */
+	const char *sym;     /* column head: "k", "c", "lock", "m", "J" (tl_paramref_symbol) */
+	int joint;           /* 1: a property of the segment's lower joint (TL_PF_JOINT) */
 	int sens;            /* tl_sens_param for d f/d p, or -1 (none: a switch) */
 } tui_column;
 
@@ -147,8 +147,15 @@ int tui_history_redo(tui_history *h, tl_model *m, char *what, size_t size);
  */
 int tui_history_undo_steps(const tui_history *h);
 
-/* "k(T11) 700 -> 707 N m/rad": a short description of a value edit. */
+/*
+ * "T11.stiffness 700 -> 707 N m/rad", "T1.locked = yes": a short
+ * description of an edit, the parameter by its canonical name (paramref.h).
+ */
 void tui_edit_describe(char *buf, size_t size, const tl_model *m, int s,
 		       const tui_column *col, double before, double after);
+
+/* The same for any key p of segment s's table row (a lock toggled by Space). */
+void tui_edit_describe_param(char *buf, size_t size, const tl_model *m, int s, const tl_param *p,
+			     double before, double after);
 
 #endif

@@ -3,10 +3,27 @@
  */
 #include "config.h"
 #include "seatedit.h"
-#include "../lesson/expr.h"
+#include "../core/paramref.h"
 
 #include <stdio.h>
 #include <string.h>
+
+/* A row's value in SI through its reference (paramref.h) / written back. */
+static double
+seat_get(const tl_seat *s, int zone, const tl_param *p)
+{
+	tl_paramref ref = tl_paramref_of_seat(zone, p);
+
+	return tl_paramref_get(&ref, NULL, s, NULL);
+}
+
+static void
+seat_put(tl_seat *s, int zone, const tl_param *p, double si)
+{
+	tl_paramref ref = tl_paramref_of_seat(zone, p);
+
+	tl_paramref_set(&ref, NULL, s, NULL, si);
+}
 
 static int
 editable(const tl_param *p)
@@ -38,7 +55,7 @@ tui_seat_rows(const tl_seat *s, tui_seat_row *rows, int max)
 double
 tui_seat_value(const tl_seat *s, const tui_seat_row *r)
 {
-	double si = tl_expr_seat_value(s, r->zone, r->p);
+	double si = seat_get(s, r->zone, r->p);
 
 	return r->p->type == TL_PT_REAL ? si / r->p->to_si : si;
 }
@@ -46,7 +63,7 @@ tui_seat_value(const tl_seat *s, const tui_seat_row *r)
 tl_status
 tui_seat_set(tl_seat *s, const tui_seat_row *r, double v_file, tl_error *err)
 {
-	double before = tl_expr_seat_value(s, r->zone, r->p);
+	double before = seat_get(s, r->zone, r->p);
 	double si = r->p->type == TL_PT_REAL ? v_file * r->p->to_si : (v_file != 0.0);
 	tl_status st;
 
@@ -55,17 +72,19 @@ tui_seat_set(tl_seat *s, const tui_seat_row *r, double v_file, tl_error *err)
 		if (st != TL_OK)
 			return st;
 	}
-	tl_expr_seat_set(s, r->zone, r->p, si);
+	seat_put(s, r->zone, r->p, si);
 	st = tl_seat_validate(s, err);
 	if (st != TL_OK)
-		tl_expr_seat_set(s, r->zone, r->p, before);
+		seat_put(s, r->zone, r->p, before);
 	return st;
 }
 
 void
 tui_seat_row_name(const tl_seat *s, const tui_seat_row *r, char *buf, size_t size)
 {
-	tl_expr_seat_param_name(s, r->zone, r->p, buf, size);
+	tl_paramref ref = tl_paramref_of_seat(r->zone, r->p);
+
+	tl_paramref_name(&ref, NULL, s, buf, size);
 }
 
 const char *
@@ -85,7 +104,7 @@ tui_seat_values_get(const tl_seat *s, double *v, int max)
 	if (n > max)
 		n = max;
 	for (int i = 0; i < n; i++)
-		v[i] = tl_expr_seat_value(s, rows[i].zone, rows[i].p);
+		v[i] = seat_get(s, rows[i].zone, rows[i].p);
 	return n;
 }
 
@@ -96,7 +115,7 @@ tui_seat_values_put(tl_seat *s, const double *v, int n)
 	int nr = tui_seat_rows(s, rows, TUI_SEAT_MAX_ROWS);
 
 	for (int i = 0; i < n && i < nr; i++)
-		tl_expr_seat_set(s, rows[i].zone, rows[i].p, v[i]);
+		seat_put(s, rows[i].zone, rows[i].p, v[i]);
 }
 
 int
@@ -109,8 +128,8 @@ tui_seat_same(const tl_seat *a, const tl_seat *b)
 		return 0;
 	n = tui_seat_rows(a, rows, TUI_SEAT_MAX_ROWS);
 	for (int i = 0; i < n; i++)
-		if (tl_expr_seat_value(a, rows[i].zone, rows[i].p) !=
-		    tl_expr_seat_value(b, rows[i].zone, rows[i].p))
+		if (seat_get(a, rows[i].zone, rows[i].p) !=
+		    seat_get(b, rows[i].zone, rows[i].p))
 			return 0;
 	return 1;
 }

@@ -9,8 +9,9 @@
  * table's file unit (SI = file value * to_si, so degrees for angles, as in
  * the seat file) and checked as a seat file is: the entry's bounds
  * (tl_param_check), then the whole seat (tl_seat_validate: zone order and
- * overlap); a refused value leaves the seat as it was.  A row is named as
- * lessons name it ("seat.backrest.frame_stiffness", expr.h).
+ * overlap); a refused value leaves the seat as it was.  A row is named by
+ * its canonical name (core/paramref.h: "seat.backrest.frame_stiffness", as
+ * lessons and sweep --vary name it).
  */
 #ifndef TL_TUI_SEATEDIT_H
 #define TL_TUI_SEATEDIT_H

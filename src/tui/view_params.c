@@ -4,10 +4,12 @@
  * other editable parameters; edit.h), the selected cell, values changed since
  * the file, and the edit line under the table: the selected parameter's
  * value, unit, bounds and help from the core table, or the value being
- * typed with the reason it was refused.
+ * typed with the reason it was refused; the parameter by its canonical name
+ * (core/paramref.h: T6.stiffness, the name lessons and sweep --vary read).
  */
 #include "config.h"
 #include "view.h"
+#include "../core/paramref.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -81,15 +83,18 @@ edit_line(tui_app *app, const tui_rect *r, int row)
 	const tui_column *c = &app->cols[app->col];
 	const tl_segment *s = &app->model.seg[app->row];
 	const tl_param *p = c->p;
-	const char *owner = c->joint ? s->joint : s->name;
+	tl_paramref ref = tl_paramref_of_model(app->row, p);
+	char name[3 * TL_NAME_MAX];   /* the canonical name, as lessons and sweep write it */
 	attr_t dim = tui_attr(TUI_R_DIM);
 	int x = 0;
+
+	tl_paramref_name(&ref, &app->model, NULL, name, sizeof name);
 
 	if (app->in.active && app->in.purpose == TUI_IN_VALUE) {
 		const tui_input *in = &app->in;
 		attr_t ia = tui_attr(TUI_R_INPUT);
 		char shown[TUI_INPUT_MAX + 8];
-		x += tui_putf(r, row, 0, tui_attr(TUI_R_CURSOR_ROW), "%s(%s)%s%s%s = ", c->sym, owner,
+		x += tui_putf(r, row, 0, tui_attr(TUI_R_CURSOR_ROW), "%s%s%s%s = ", name,
 			      p->unit[0] ? " [" : "", p->unit, p->unit[0] ? "]" : "");
 		snprintf(shown, sizeof shown, "%.*s", in->cur, in->buf);
 		x += tui_put(r, row, x, ia, shown);
@@ -112,8 +117,8 @@ edit_line(tui_app *app, const tui_rect *r, int row)
 	}
 	if (p->type == TL_PT_BOOL) {
 		int allows = tui_course_allows(app, app->row, p);
-		x += tui_putf(r, row, 0, A_NORMAL, "%s %s", owner,
-			      tui_column_value(c, s) != 0 ? "locked" : "free");
+		x += tui_putf(r, row, 0, A_NORMAL, "%s = %s", name,
+			      tui_column_value(c, s) != 0 ? "yes" : "no");
 		if (allows >= 0)
 			x += tui_put(r, row, x, tui_attr(allows ? TUI_R_GOOD : TUI_R_DIM),
 				     allows ? " [task: yours]" : " [task: keep]");
@@ -121,7 +126,7 @@ edit_line(tui_app *app, const tui_rect *r, int row)
 		tui_putf(r, row, x, dim, "%s (Space toggles)", p->help);
 		return;
 	}
-	x += tui_putf(r, row, 0, A_NORMAL, "%s(%s) = %.6g%s%s", c->sym, owner, tui_column_value(c, s),
+	x += tui_putf(r, row, 0, A_NORMAL, "%s = %.6g%s%s", name, tui_column_value(c, s),
 		      p->unit[0] ? " " : "", p->unit);
 	{
 		/* in a lesson: whether the task lets this value change */
