@@ -15,13 +15,6 @@
 #include <stdio.h>
 #include <string.h>
 
-/* The section type of a file's section: paramref.h's one map of sections to tables. */
-static const tl_pref_section *
-find_kind(tl_range_file file, const char *type, tl_pref_section *buf)
-{
-	return tl_paramref_section_type((tl_pref_file)file, type, buf);
-}
-
 /* Split "zone upper" into type and label (label "" when absent). */
 static void
 split_section(const char *sec, char *type, char *label, size_t size)
@@ -123,15 +116,12 @@ tl_range_get_in(const tl_range *r, const tl_seat *s, const tl_model *m, const tl
 const char *
 tl_range_unit(const tl_range *r)
 {
-	char type[2 * TL_NAME_MAX], label[2 * TL_NAME_MAX];
-	const tl_pref_section *kd;
-	tl_pref_section kbuf;   /* the section kind (find_kind) */
-	const tl_param *p;
+	tl_paramref ref;
 
-	split_section(r->section[0], type, label, sizeof type);
-	kd = find_kind(r->file, type, &kbuf);
-	p = kd ? tl_params_find(kd->table, *kd->n, r->key[0]) : NULL;
-	return p ? p->unit : "";
+	if (tl_paramref_from_section((tl_pref_file)r->file, r->section[0], r->key[0], NULL, NULL,
+				     &ref, NULL) != TL_OK)
+		return "";
+	return tl_paramref_unit(&ref);
 }
 
 tl_status
@@ -273,9 +263,8 @@ tl_ranges_read(const char *path, tl_ranges *out, tl_error *err)
 			const char *e = strchr(p, ',');
 			size_t len = e ? (size_t)(e - p) : strlen(p);
 			char one[2 * TL_NAME_MAX], type[2 * TL_NAME_MAX], label[2 * TL_NAME_MAX];
-			const tl_pref_section *kd;
-			tl_pref_section kbuf;   /* the section kind (find_kind) */
-			const tl_param *prm;
+			tl_paramref ref;
+			tl_error why;
 			int line = tl_ini_find(sec, "section")->line;
 			if (r->nsections == TL_RANGE_MAX_SECTIONS || len >= sizeof one) {
 				st = tl_error_at(err, TL_ERR_INVALID, path, line,
@@ -287,19 +276,15 @@ tl_ranges_read(const char *path, tl_ranges *out, tl_error *err)
 			split_section(one, type, label, sizeof type);
 			if (nkeys == 1 && r->nsections > 0)
 				memcpy(r->key[r->nsections], r->key[0], sizeof r->key[0]);
-			kd = find_kind(r->file, type, &kbuf);
-			prm = kd ? tl_params_find(kd->table, *kd->n, r->key[r->nsections]) : NULL;
-			if (kd == NULL)
-				st = tl_error_at(err, TL_ERR_INVALID, path, line,
-						 "%s: a %s file has no [%s] section", what, raw.file,
-						 type);
-			else if (prm == NULL || prm->type != TL_PT_REAL)
+			/* the section and key checked as every name of a parameter is (paramref.h) */
+			if (tl_paramref_from_section((tl_pref_file)r->file, one, r->key[r->nsections],
+						     NULL, NULL, &ref, &why) != TL_OK)
+				st = tl_error_at(err, TL_ERR_INVALID, path, line, "%s: %s", what,
+						 why.text);
+			else if (ref.p->type != TL_PT_REAL)
 				st = tl_error_at(err, TL_ERR_INVALID, path, line,
 						 "%s: [%s] has no numeric key '%s'", what, type,
 						 r->key[r->nsections]);
-			else if (kd->labelled != (label[0] != '\0'))
-				st = tl_error_at(err, TL_ERR_INVALID, path, line, "%s: [%s] %s", what,
-						 type, kd->labelled ? "needs a label" : "takes no label");
 			else
 				snprintf(r->section[r->nsections++], sizeof r->section[0], "%s%s%s",
 					 type, label[0] ? " " : "", label);
