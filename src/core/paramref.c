@@ -139,9 +139,8 @@ find_limb(const tl_model *m, const char *name)
 	return -1;
 }
 
-/* Split "zone upper" (or "zone/upper") into type and label ("" when none). */
-static void
-split_heading(const char *sec, char *type, char *label, size_t size)
+void
+tl_paramref_split_heading(const char *sec, char *type, char *label, size_t size)
 {
 	size_t i = 0, k = 0;
 
@@ -166,7 +165,7 @@ tl_paramref_from_section(tl_pref_file file, const char *section, const char *key
 	tl_pref_section buf;
 	const tl_pref_section *sec;
 
-	split_heading(section, type, label, sizeof type);
+	tl_paramref_split_heading(section, type, label, sizeof type);
 	sec = tl_paramref_section_type(file, type, &buf);
 	if (sec == NULL)
 		return tl_error_set(err, TL_ERR_INVALID, "a %s file has no [%s] section",

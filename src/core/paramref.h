@@ -91,6 +91,12 @@ typedef struct tl_pref_section {
 const tl_pref_section *tl_paramref_section_type(tl_pref_file file, const char *type,
 						tl_pref_section *buf);
 
+/*
+ * Split a section heading "zone upper" (or "zone/upper") into its type and
+ * label ("" when it has none), blanks trimmed; each buffer holds size bytes.
+ */
+void tl_paramref_split_heading(const char *heading, char *type, char *label, size_t size);
+
 /* "model", "seat", "pulse". */
 const char *tl_paramref_file_name(tl_pref_file file);
 

@@ -1,8 +1,8 @@
 /*
  * ranges.c - the ranges file and setting seat or model parameters by
- * section and key (ranges.h).  Every parameter is reached through the
- * parameter table of its section (params.h), so units, bounds and names are
- * those of the seat and model files.
+ * section and key (ranges.h).  Every parameter is reached through its
+ * reference (paramref.h: the one map of sections to parameter tables), so
+ * units, bounds and names are those of the seat and model files.
  */
 #include "config.h"
 #include "ranges.h"
@@ -14,25 +14,6 @@
 #include <stddef.h>
 #include <stdio.h>
 #include <string.h>
-
-/* Split "zone upper" into type and label (label "" when absent). */
-static void
-split_section(const char *sec, char *type, char *label, size_t size)
-{
-	size_t i = 0, k = 0;
-
-	while (sec[i] == ' ')
-		i++;
-	while (sec[i] && sec[i] != ' ' && k + 1 < size)
-		type[k++] = sec[i++];
-	type[k] = '\0';
-	while (sec[i] == ' ')
-		i++;
-	snprintf(label, size, "%s", sec + i);
-	k = strlen(label);
-	while (k > 0 && label[k - 1] == ' ')
-		label[--k] = '\0';
-}
 
 const char *
 tl_range_file_name(tl_range_file f)
@@ -273,7 +254,7 @@ tl_ranges_read(const char *path, tl_ranges *out, tl_error *err)
 			}
 			memcpy(one, p, len);
 			one[len] = '\0';
-			split_section(one, type, label, sizeof type);
+			tl_paramref_split_heading(one, type, label, sizeof type);
 			if (nkeys == 1 && r->nsections > 0)
 				memcpy(r->key[r->nsections], r->key[0], sizeof r->key[0]);
 			/* the section and key checked as every name of a parameter is (paramref.h) */
@@ -334,7 +315,7 @@ tl_range_parse_address(const char *address, tl_range *out, tl_error *err)
 	/* the table and key are checked here, the label's section when got or set */
 	if (tl_paramref_from_section(file, sec, key, NULL, NULL, &ref, &why) != TL_OK)
 		return tl_error_set(err, TL_ERR_INVALID, "'%s': %s", address, why.text);
-	split_section(sec, type, label, sizeof type);
+	tl_paramref_split_heading(sec, type, label, sizeof type);
 	if (ref.p->type != TL_PT_REAL)
 		return tl_error_set(err, TL_ERR_INVALID, "'%s': [%s] has no numeric key '%s'",
 				    address, type, key);
