@@ -82,6 +82,12 @@ checks=$((checks + 1))
 awk '{ exit !($1 > 0) }' "$TMPD/out" || fail "T6.stiffness is a stiffness: $(cat "$TMPD/out")"
 
 # -- misspelt names -----------------------------------------------------------
+run lesson kitazaki --eval 'T6.stifness'
+expect_status 2 "lesson: misspelt key"
+expect_stderr_line "did you mean 'T6.stiffness'?" "lesson: misspelt key"
+run lesson 7 --eval 'seat.backrest.mas'
+expect_status 2 "lesson: misspelt seat key"
+expect_stderr_line "did you mean 'seat.backrest.mass'?" "lesson: misspelt seat key"
 run sweep --vary T6.stifness=1:2
 expect_status 2 "misspelt key"
 expect_stderr_line "did you mean 'T6.stiffness'?" "misspelt key"

@@ -54,6 +54,14 @@ struct tl_expr_call {
 	const double *x;              /* its numeric arguments, evaluated (0 for the others) */
 };
 
+/*
+ * "; did you mean 'T6.stiffness'?" for a parameter's name the lessons
+ * cannot resolve, the nearest real name (core/paramref.h) of m or seat
+ * (either may be NULL); "" when none is near (expr_params.c).
+ */
+void expr_param_suggest(const tl_model *m, const tl_seat *seat, const char *name, char *buf,
+			size_t size);
+
 /* The "gravity" row of the model's parameter table (expr_params.c). */
 const tl_param *expr_gravity_param(void);
 

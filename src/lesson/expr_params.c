@@ -69,6 +69,34 @@ tl_expr_seat_param_name(const tl_seat *seat, int zone, const tl_param *p, char *
 /* Parameters                                                          */
 /* ------------------------------------------------------------------ */
 
+void
+expr_param_suggest(const tl_model *m, const tl_seat *seat, const char *name, char *buf,
+		   size_t size)
+{
+	tl_paramref ref;
+	tl_error e;
+	const char *d;
+
+	char near[4 * TL_NAME_MAX];
+	size_t n;
+
+	buf[0] = '\0';
+	if (tl_paramref_parse(name, m, seat, &ref, &e) == TL_OK ||
+	    (d = strstr(e.text, "; did you mean '")) == NULL)
+		return;
+	/* only a name an expression can read: a segment's, gravity, the seat's */
+	snprintf(near, sizeof near, "%s", d + strlen("; did you mean '"));
+	n = strlen(near);
+	if (n < 2 || strcmp(near + n - 2, "'?") != 0)
+		return;
+	near[n - 2] = '\0';
+	if (tl_paramref_parse(near, m, seat, &ref, NULL) != TL_OK ||
+	    ref.kind == TL_PREF_PULSE || ref.kind == TL_PREF_PELVIS || ref.kind == TL_PREF_LIMB ||
+	    (ref.kind == TL_PREF_MODEL && strcmp(ref.p->key, "gravity") != 0))
+		return;
+	snprintf(buf, size, "%s", d);
+}
+
 const tl_param *
 expr_gravity_param(void)
 {

@@ -451,16 +451,22 @@ parse_seat_param(parser *ps, int *out)
 		snprintf(sec, sizeof sec, "%s", key);
 		snprintf(key, sizeof key, "%s", key2);
 	}
-	switch (tl_expr_find_seat_param(ps->pool->seat, sec, key, &zone, &p)) {
-	case -1:
-		return tl_error_at(ps->err, TL_ERR_NOTFOUND, ps->file, ps->line,
-				   "the seat has no section or zone '%s' (sections: backrest, "
-				   "cushion, head_restraint, contact, and its zones)",
-				   sec);
-	case -2:
-		return tl_error_at(ps->err, TL_ERR_NOTFOUND, ps->file, ps->line,
-				   "the seat's [%s] has no numeric key '%s'", sec[0] ? sec : "seat",
-				   key);
+	{
+		int found = tl_expr_find_seat_param(ps->pool->seat, sec, key, &zone, &p);
+		char full[3 * TL_NAME_MAX + 8], mean[TL_ERROR_MAX];
+		if (found != 0) {
+			snprintf(full, sizeof full, "seat.%s%s%s", sec, sec[0] ? "." : "", key);
+			expr_param_suggest(NULL, ps->pool->seat, full, mean, sizeof mean);
+		}
+		if (found == -1)
+			return tl_error_at(ps->err, TL_ERR_NOTFOUND, ps->file, ps->line,
+					   "the seat has no section or zone '%s' (sections: backrest, "
+					   "cushion, head_restraint, contact, and its zones)%s",
+					   sec, mean);
+		if (found == -2)
+			return tl_error_at(ps->err, TL_ERR_NOTFOUND, ps->file, ps->line,
+					   "the seat's [%s] has no numeric key '%s'%s",
+					   sec[0] ? sec : "seat", key, mean);
 	}
 	id = new_node(ps->pool, N_SEATPARAM);
 	if (id < 0)
@@ -482,17 +488,24 @@ parse_model_param(parser *ps, const char *name, size_t n, int *out)
 
 	ps->s++;
 	peek_ident(ps, key, sizeof key);
-	switch (tl_expr_find_param(ps->m, name, key, &seg, &p)) {
-	case -1:
-		ps->s = keyat - 1 - n;
-		return tl_error_at(ps->err, TL_ERR_NOTFOUND, ps->file, ps->line,
-				   "no joint or segment '%s' in the model", name);
-	case -2:
-		return tl_error_at(ps->err, TL_ERR_NOTFOUND, ps->file, ps->line,
-				   "'%s.%s': '%s' is not a numeric key of a segment "
-				   "(stiffness, damping, locked, mass, inertia, length, angle, "
-				   "cg_axial, cg_anterior)",
-				   name, key, key);
+	{
+		int found = tl_expr_find_param(ps->m, name, key, &seg, &p);
+		char full[3 * TL_NAME_MAX + 8], mean[TL_ERROR_MAX];
+		if (found != 0) {
+			snprintf(full, sizeof full, "%s.%s", name, key);
+			expr_param_suggest(ps->m, NULL, full, mean, sizeof mean);
+		}
+		if (found == -1) {
+			ps->s = keyat - 1 - n;
+			return tl_error_at(ps->err, TL_ERR_NOTFOUND, ps->file, ps->line,
+					   "no joint or segment '%s' in the model%s", name, mean);
+		}
+		if (found == -2)
+			return tl_error_at(ps->err, TL_ERR_NOTFOUND, ps->file, ps->line,
+					   "'%s.%s': '%s' is not a numeric key of a segment "
+					   "(stiffness, damping, locked, mass, inertia, length, angle, "
+					   "cg_axial, cg_anterior)%s",
+					   name, key, key, mean);
 	}
 	ps->s += strlen(key);
 	id = new_node(ps->pool, N_PARAM);
