@@ -1,10 +1,10 @@
 #!/bin/sh
 # paramname.sh - one name, one parameter (core/paramref.h) across the faces:
 # sweep --vary with the canonical name and with each alias (the ranges'
-# address, SEGMENT.KEY, the application's label k(T6)) gives the same rows;
-# the header's value line names the canonical spelling beside an alias; a
-# lesson expression reads the same value under both of its spellings; a
-# misspelt name is one line with "did you mean" and the usage status.
+# address, SEGMENT.KEY, the application's label k(T6)) gives the same rows
+# and the same section and key on the header's value line; a lesson
+# expression reads the same value under both of its spellings; a misspelt
+# name is one line with "did you mean" and the usage status.
 . "${top_srcdir:-..}/tests/lib.sh"
 cd "$TMPD" || exit 1
 
@@ -37,12 +37,14 @@ done
 # the rows moved with the stiffness (not all alike): the test can fail
 checks=$((checks + 1))
 [ "$(cut -d, -f3 want.txt | sort -u | wc -l)" -eq 3 ] || fail "T1 peaks differ by stiffness"
+# the value line says the file's section and key, whatever the spelling (the file
+# format is unchanged: --resume and --merge compare header lines byte for byte)
 checks=$((checks + 1))
 grep -qxF '# value T6.stiffness: model [segment upper_torso] stiffness from 400 to 2400 N m/rad' \
-	k1.csv || fail "canonical: no name in parentheses: $(grep '^# value' k1.csv)"
+	k1.csv || fail "canonical: $(grep '^# value' k1.csv)"
 checks=$((checks + 1))
-grep -qxF '# value model:segment/upper_torso.stiffness: model [segment upper_torso] stiffness (T6.stiffness) from 400 to 2400 N m/rad' \
-	k2.csv || fail "alias: the canonical name shown: $(grep '^# value' k2.csv)"
+grep -qxF '# value model:segment/upper_torso.stiffness: model [segment upper_torso] stiffness from 400 to 2400 N m/rad' \
+	k2.csv || fail "alias: $(grep '^# value' k2.csv)"
 
 # -- a seat value: the range's name, the address, the canonical name --------
 run sweep --vary seat.head_restraint.backset=0.03:0.06:2 -j 2 -o canon.csv
@@ -57,9 +59,6 @@ for f in addr.csv range.csv; do
 	checks=$((checks + 1))
 	cmp -s want.txt got.txt || fail "$f: rows differ from seat.head_restraint.backset's"
 done
-checks=$((checks + 1))
-grep -q '^# value backset: seat \[head_restraint\] backset (seat.head_restraint.backset) from ' \
-	range.csv || fail "a range's name shows its canonical name: $(grep '^# value' range.csv)"
 
 # -- the pulse ---------------------------------------------------------------
 run sweep --vary pulse.delta_v=12:20:2 -j 2 -o p1.csv

@@ -185,8 +185,14 @@ test_aliases(const tl_model *m, const tl_seat *s)
 			      strcmp(a.key[0], b.key[0]) == 0,
 		      "T6.stiffness is [%s] %s, the address [%s] %s", a.section[0], a.key[0],
 		      b.section[0], b.key[0]);
-		tl_range_canonical(&b, 0, m, s, canon, sizeof canon);
-		CHECK(strcmp(canon, "T6.stiffness") == 0, "the address named '%s'", canon);
+		{
+			tl_paramref r;
+			CHECK(tl_paramref_from_section((tl_pref_file)b.file, b.section[0], b.key[0], m,
+						       s, &r, &err) == TL_OK,
+			      "the address's section: %s", err.text);
+			tl_paramref_name(&r, m, s, canon, sizeof canon);
+			CHECK(strcmp(canon, "T6.stiffness") == 0, "the address named '%s'", canon);
+		}
 		CHECK(tl_range_parse_name("T6.locked", m, s, NULL, &a, &err) == TL_ERR_INVALID,
 		      "a yes/no is no range");
 	}

@@ -290,16 +290,7 @@ format_header(const tl_study *s, const sweep_args *a, const sweep_inputs *in, ch
 			r->section[0]);
 		for (int k = 1; k < r->nsections; k++)
 			fprintf(fp, ", [%s]", r->section[k]);
-		fprintf(fp, " %s", r->key[0]);
-		/* the canonical name of each place (paramref.h), when it is not the column's */
-		for (int k = 0; k < r->nsections; k++) {
-			char canon[4 * TL_NAME_MAX];
-			tl_range_canonical(r, k, &in->model, &in->seat, canon, sizeof canon);
-			if (canon[0] && strcmp(canon, r->name) != 0)
-				fprintf(fp, "%s%s%s", k ? ", " : " (", canon,
-					k + 1 == r->nsections ? ")" : "");
-		}
-		fprintf(fp, " from %s to %s%s%s\n", lo, hi, unit[0] ? " " : "", unit);
+		fprintf(fp, " %s from %s to %s%s%s\n", r->key[0], lo, hi, unit[0] ? " " : "", unit);
 	}
 	fprintf(fp, "# metric units:");
 	for (size_t r = 0; r < tl_metric_ndefs; r++)

@@ -378,16 +378,3 @@ tl_range_parse_name(const char *name, const tl_model *m, const tl_seat *s,
 	snprintf(out->key[0], sizeof out->key[0], "%s", ref.p->key);
 	return TL_OK;
 }
-
-void
-tl_range_canonical(const tl_range *r, int which, const tl_model *m, const tl_seat *s,
-		   char *buf, size_t size)
-{
-	tl_paramref ref;
-
-	buf[0] = '\0';
-	if (which >= 0 && which < r->nsections &&
-	    tl_paramref_from_section((tl_pref_file)r->file, r->section[which], r->key[which], m,
-				     s, &ref, NULL) == TL_OK)
-		tl_paramref_name(&ref, m, s, buf, size);
-}

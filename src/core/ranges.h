@@ -131,14 +131,6 @@ tl_status tl_range_parse_address(const char *address, tl_range *out, tl_error *e
 tl_status tl_range_parse_name(const char *name, const tl_model *m, const tl_seat *s,
 			      const tl_ranges *known, tl_range *out, tl_error *err);
 
-/*
- * The canonical name (paramref.h) of the value in section `which` of r
- * ("T6.stiffness" for [segment upper_torso] stiffness), or "" when m or s
- * has no such section.
- */
-void tl_range_canonical(const tl_range *r, int which, const tl_model *m, const tl_seat *s,
-			char *buf, size_t size);
-
 /* The name of a range's file kind: "seat", "model" or "pulse". */
 const char *tl_range_file_name(tl_range_file f);
 
