@@ -236,6 +236,37 @@ test_errors(const tl_model *m, const tl_seat *s)
 	refused(m, s, "T6.joint", TL_ERR_INVALID, NULL);   /* text, not a number */
 	refused(NULL, s, "T6.stiffness", TL_ERR_NOTFOUND, NULL);
 	refused(m, NULL, "seat.upper.support", TL_ERR_NOTFOUND, NULL);
+	/* malformed names: refused, never a crash or a reference */
+	{
+		static const char *const bad[] = {
+			"", ".", "..", "T6.", ".stiffness", "seat.", "seat..mass", "seat.upper.",
+			"pulse.", "pulse:", ":", "seat:", "model:", "model:segment.", "model:.mass",
+			"seat:zone.support", "model:segment/.stiffness", "k()", "(T6)", "k(T6",
+			"k(nosuch)", "x(T6)", "T6.stiffness.x", "seat.backrest.mass.x",
+		};
+		char longname[600];
+		tl_paramref r;
+		tl_error err;
+		for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+			CHECK(tl_paramref_parse(bad[i], m, s, &r, &err) != TL_OK,
+			      "'%s' is refused", bad[i]);
+		memset(longname, 'a', sizeof longname - 1);
+		longname[sizeof longname - 1] = '\0';
+		longname[3] = '.';
+		CHECK(tl_paramref_parse(longname, m, s, &r, &err) == TL_ERR_INVALID,
+		      "a very long name is refused: %.60s", err.text);
+	}
+	/* a fixed section of the seat, a model key and the pulse are named without their files */
+	{
+		tl_paramref r;
+		char name[128];
+		tl_error err;
+		CHECK(tl_paramref_parse("seat.backrest.mass", NULL, NULL, &r, &err) == TL_OK,
+		      "seat.backrest.mass without a seat: %s", err.text);
+		tl_paramref_name(&r, NULL, NULL, name, sizeof name);
+		CHECK(strcmp(name, "seat.backrest.mass") == 0, "named '%s' without a seat", name);
+		CHECK(!tl_paramref_exists(&r, NULL, NULL), "but it has no place to get from");
+	}
 }
 
 int

@@ -317,7 +317,11 @@ tl_paramref_name(const tl_paramref *r, const tl_model *m, const tl_seat *s, char
 		 size_t size)
 {
 	buf[0] = '\0';
-	if (!tl_paramref_exists(r, m, s) && r->kind != TL_PREF_MODEL && r->kind != TL_PREF_PELVIS)
+	/* only a segment, a limb or a zone needs its file for its name */
+	if ((r->kind == TL_PREF_SEGMENT || r->kind == TL_PREF_LIMB || r->kind == TL_PREF_ZONE) &&
+	    !tl_paramref_exists(r, m, s))
+		return;
+	if (r->kind == TL_PREF_SEAT && (r->index < 0 || r->index >= TL_SEAT_NFIXED))
 		return;
 	switch (r->kind) {
 	case TL_PREF_MODEL:

@@ -138,7 +138,8 @@ tl_status tl_paramref_split_address(const char *address, tl_pref_file *file, cha
 
 /*
  * The canonical name (buf gets "" if the reference's segment, limb or zone
- * is not in m or s).  The application and the lessons show this one.
+ * is not in m or s; the other places need neither).  The application and
+ * the lessons show this one.
  */
 void tl_paramref_name(const tl_paramref *r, const tl_model *m, const tl_seat *s, char *buf,
 		      size_t size);
