@@ -52,6 +52,7 @@ src_libtorsolab_a_SOURCES = \
 	src/core/impact_settle.c src/core/impact_out.c \
 	src/core/metrics.c src/core/metrics.h \
 	src/core/paper.c src/core/paper.h \
+	src/core/paramref.c src/core/paramref.h \
 	src/core/ranges.c src/core/ranges.h \
 	src/core/study.c src/core/study.h \
 	src/core/optimise.c src/core/optimise.h
@@ -268,6 +269,7 @@ check_PROGRAMS = \
 	tests/test_impact \
 	tests/test_dense \
 	tests/test_ranges \
+	tests/test_paramref \
 	tests/test_paper \
 	tests/test_strbuf \
 	tests/test_csv \
@@ -304,6 +306,8 @@ tests_test_dense_SOURCES = tests/test_dense.c tests/check.h
 tests_test_dense_LDADD = $(CORE_LIBS)
 tests_test_ranges_SOURCES = tests/test_ranges.c tests/check.h
 tests_test_ranges_LDADD = $(CORE_LIBS)
+tests_test_paramref_SOURCES = tests/test_paramref.c tests/check.h
+tests_test_paramref_LDADD = $(CORE_LIBS)
 tests_test_paper_SOURCES = tests/test_paper.c tests/check.h
 tests_test_paper_LDADD = $(CORE_LIBS)
 tests_test_identify_SOURCES = tests/test_identify.c tests/check.h
@@ -339,11 +343,13 @@ TESTS = $(check_PROGRAMS) \
 	tests/user_text.sh \
 	tests/sweep.sh \
 	tests/sweep_optimise.sh \
+	tests/paramname.sh \
 	tests/sweep_parallel.sh \
 	tests/layers.sh
 EXTRA_DIST += tests/layers.sh
 EXTRA_DIST += tests/parser_cuts.sh tests/lesson_limits.sh tests/messages.sh tests/stdout_full.sh \
-	tests/output_files.sh tests/clang.sh tests/user_text.sh tests/sweep.sh tests/sweep_optimise.sh tests/sweep_parallel.sh
+	tests/output_files.sh tests/clang.sh tests/user_text.sh tests/sweep.sh tests/sweep_optimise.sh tests/sweep_parallel.sh \
+	tests/paramname.sh
 EXTRA_DIST += tests/cli.sh tests/parser_errors.sh tests/independent.sh tests/lesson.sh \
 	tests/independent_modes.py tests/independent_damping.py tests/man.sh tests/lib.sh
 EXTRA_DIST += tests/pulse.sh tests/impact.sh

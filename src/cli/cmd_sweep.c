@@ -653,7 +653,9 @@ add_vary(const char *spec, const sweep_args *a, const sweep_inputs *in, tl_study
 	known = find_range(in, name);
 	if (known) {
 		r = *known;
-	} else if (tl_range_parse_address(name, &r, &err) != TL_OK) {
+	} else if (tl_range_parse_name(name, &in->model, &in->seat,
+				       in->have_ranges ? &in->ranges : NULL, &r, &err) != TL_OK) {
+		/* any name of a parameter (paramref.h): T6.stiffness, seat:backrest.mass, ... */
 		cli_error("--vary: %s%s", err.text,
 			  in->have_ranges ? "" : " (range names need a ranges file: --ranges)");
 		return TL_EXIT_USAGE;

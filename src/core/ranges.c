@@ -1,90 +1,24 @@
 /*
  * ranges.c - the ranges file and setting seat or model parameters by
- * section and key (ranges.h).  Every parameter is reached through the
- * parameter table of its section (params.h), so units, bounds and names are
- * those of the seat and model files.
+ * section and key (ranges.h).  Every parameter is reached through its
+ * reference (paramref.h: the one map of sections to parameter tables), so
+ * units, bounds and names are those of the seat and model files.
  */
 #include "config.h"
 #include "ranges.h"
 #include "ini.h"
+#include "paramref.h"
 #include "params.h"
+#include "suggest.h"
 
 #include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
-/* A section of a seat or model file: its table, and where its struct is. */
-typedef struct section_kind {
-	tl_range_file file;
-	const char *type;
-	const tl_param *table;
-	const size_t *n;
-	int labelled;        /* the section has a label naming one of several */
-} section_kind;
-
-static const section_kind kinds[] = {
-	{ TL_RANGE_MODEL, "model", tl_model_params, &tl_model_nparams, 0 },
-	{ TL_RANGE_MODEL, "segment", tl_segment_params, &tl_segment_nparams, 1 },
-	{ TL_RANGE_MODEL, "pelvis", tl_pelvis_params, &tl_pelvis_nparams, 0 },
-	{ TL_RANGE_MODEL, "limb", tl_limb_params, &tl_limb_nparams, 1 },
-	{ TL_RANGE_PULSE, "pulse", tl_pulse_params, &tl_pulse_nparams, 0 },
-};
-#define NKINDS (sizeof kinds / sizeof kinds[0])
-
-/* Split "zone upper" into type and label (label "" when absent). */
-static void
-split_section(const char *sec, char *type, char *label, size_t size)
-{
-	size_t i = 0, k = 0;
-
-	while (sec[i] == ' ')
-		i++;
-	while (sec[i] && sec[i] != ' ' && k + 1 < size)
-		type[k++] = sec[i++];
-	type[k] = '\0';
-	while (sec[i] == ' ')
-		i++;
-	snprintf(label, size, "%s", sec + i);
-	k = strlen(label);
-	while (k > 0 && label[k - 1] == ' ')
-		label[--k] = '\0';
-}
-
-/*
- * The section kind of a file's section type: a seat's from seat.h's one
- * table of sections (the zones labelled, "zone"), written into *buf; the
- * others from kinds[].
- */
-static const section_kind *
-find_kind(tl_range_file file, const char *type, section_kind *buf)
-{
-	if (file == TL_RANGE_SEAT) {
-		for (size_t i = 0; i < tl_seat_nsections; i++) {
-			const tl_seat_section *sec = &tl_seat_sections[i];
-			const char *name = sec->type ? sec->type : "zone";
-			if (strcmp(name, type) != 0)
-				continue;
-			*buf = (section_kind){ TL_RANGE_SEAT, name, sec->table, sec->n,
-					       sec->type == NULL };
-			return buf;
-		}
-		return NULL;
-	}
-	for (size_t i = 0; i < NKINDS; i++)
-		if (kinds[i].file == file && strcmp(kinds[i].type, type) == 0)
-			return &kinds[i];
-	return NULL;
-}
-
 const char *
 tl_range_file_name(tl_range_file f)
 {
-	switch (f) {
-	case TL_RANGE_SEAT: return "seat";
-	case TL_RANGE_MODEL: return "model";
-	case TL_RANGE_PULSE: return "pulse";
-	}
-	return "?";
+	return tl_paramref_file_name((tl_pref_file)f);
 }
 
 /*
@@ -104,29 +38,23 @@ pulse_key_bit(const char *key)
 	return 0;
 }
 
-/* The struct of section `sec` in s, m or p, and its table entry for key. */
+/*
+ * The reference (paramref.h) of section `which` of r in s, m or p, checked
+ * as a range must be: a number, a place that exists, a pulse key the
+ * pulse's shape reads.
+ */
 static tl_status
 locate(const tl_range *r, int which, const tl_seat *s, const tl_model *m, const tl_pulse *pu,
-       const tl_param **param, const void **obj, tl_error *err)
+       tl_paramref *ref, tl_error *err)
 {
-	char type[2 * TL_NAME_MAX], label[2 * TL_NAME_MAX];
 	const char *sec = r->section[which], *key = r->key[which];
-	const section_kind *kd;
-	section_kind kbuf;   /* a seat section's kind (find_kind) */
+	tl_error why;
 
-	split_section(sec, type, label, sizeof type);
-	kd = find_kind(r->file, type, &kbuf);
-	if (kd == NULL)
-		return tl_error_set(err, TL_ERR_INVALID, "range '%s': no section [%s] in a %s file",
-				    r->name, type, tl_range_file_name(r->file));
-	*param = tl_params_find(kd->table, *kd->n, key);
-	if (*param == NULL || (*param)->type != TL_PT_REAL)
+	if (tl_paramref_from_section((tl_pref_file)r->file, sec, key, m, s, ref, &why) != TL_OK)
+		return tl_error_set(err, TL_ERR_INVALID, "range '%s': %s", r->name, why.text);
+	if (ref->p->type != TL_PT_REAL)
 		return tl_error_set(err, TL_ERR_INVALID, "range '%s': [%s] has no numeric key '%s'",
-				    r->name, type, key);
-	if (kd->labelled != (label[0] != '\0'))
-		return tl_error_set(err, TL_ERR_INVALID, "range '%s': [%s] %s", r->name, type,
-				    kd->labelled ? "needs a label (which one?)" : "takes no label");
-	*obj = NULL;
+				    r->name, sec, key);
 	if (r->file == TL_RANGE_PULSE) {
 		if (pu == NULL)
 			return tl_error_set(err, TL_ERR_INVALID, "range '%s': no pulse", r->name);
@@ -135,33 +63,12 @@ locate(const tl_range *r, int which, const tl_seat *s, const tl_model *m, const 
 			return tl_error_set(err, TL_ERR_INVALID,
 					    "range '%s': a %s pulse does not read '%s'", r->name,
 					    pu->shape, key);
-		*obj = pu;
-	} else if (r->file == TL_RANGE_SEAT) {
-		if (s == NULL)
-			return tl_error_set(err, TL_ERR_INVALID, "range '%s': no seat", r->name);
-		if (!kd->labelled)
-			*obj = s;
-		else
-			for (int i = 0; i < s->nzones; i++)
-				if (strcmp(s->zone[i].name, label) == 0)
-					*obj = &s->zone[i];
-	} else {
-		if (m == NULL)
-			return tl_error_set(err, TL_ERR_INVALID, "range '%s': no model", r->name);
-		if (strcmp(type, "model") == 0)
-			*obj = m;
-		else if (strcmp(type, "pelvis") == 0)
-			*obj = m->has_pelvis ? &m->pelvis : NULL;
-		else if (strcmp(type, "segment") == 0) {
-			int k = tl_model_find_segment(m, label);
-			*obj = k >= 0 ? &m->seg[k] : NULL;
-		} else {
-			for (int i = 0; i < m->nlimbs; i++)
-				if (strcmp(m->limb[i].name, label) == 0)
-					*obj = &m->limb[i];
-		}
+	} else if (r->file == TL_RANGE_SEAT && s == NULL) {
+		return tl_error_set(err, TL_ERR_INVALID, "range '%s': no seat", r->name);
+	} else if (r->file == TL_RANGE_MODEL && m == NULL) {
+		return tl_error_set(err, TL_ERR_INVALID, "range '%s': no model", r->name);
 	}
-	if (*obj == NULL)
+	if (!tl_paramref_exists(ref, m, s))
 		return tl_error_set(err, TL_ERR_INVALID, "range '%s': the %s has no [%s]", r->name,
 				    tl_range_file_name(r->file), sec);
 	return TL_OK;
@@ -178,28 +85,24 @@ tl_status
 tl_range_get_in(const tl_range *r, const tl_seat *s, const tl_model *m, const tl_pulse *pu,
 		double *value, tl_error *err)
 {
-	const tl_param *p;
-	const void *obj;
-	tl_status st = locate(r, 0, s, m, pu, &p, &obj, err);
+	tl_paramref ref;
+	tl_status st = locate(r, 0, s, m, pu, &ref, err);
 
 	if (st != TL_OK)
 		return st;
-	*value = tl_param_get(p, obj) / p->to_si;
+	*value = tl_paramref_get(&ref, m, s, pu) / ref.p->to_si;
 	return TL_OK;
 }
 
 const char *
 tl_range_unit(const tl_range *r)
 {
-	char type[2 * TL_NAME_MAX], label[2 * TL_NAME_MAX];
-	const section_kind *kd;
-	section_kind kbuf;   /* a seat section's kind (find_kind) */
-	const tl_param *p;
+	tl_paramref ref;
 
-	split_section(r->section[0], type, label, sizeof type);
-	kd = find_kind(r->file, type, &kbuf);
-	p = kd ? tl_params_find(kd->table, *kd->n, r->key[0]) : NULL;
-	return p ? p->unit : "";
+	if (tl_paramref_from_section((tl_pref_file)r->file, r->section[0], r->key[0], NULL, NULL,
+				     &ref, NULL) != TL_OK)
+		return "";
+	return tl_paramref_unit(&ref);
 }
 
 tl_status
@@ -213,16 +116,14 @@ tl_range_set_in(const tl_range *r, tl_seat *s, tl_model *m, tl_pulse *pu, double
 		tl_error *err)
 {
 	for (int i = 0; i < r->nsections; i++) {
-		const tl_param *p;
-		const void *obj;
+		tl_paramref ref;
 		tl_error why;
-		tl_status st = locate(r, i, s, m, pu, &p, &obj, err);
+		tl_status st = locate(r, i, s, m, pu, &ref, err);
 		if (st != TL_OK)
 			return st;
-		if (tl_param_check(p, value * p->to_si, &why) != TL_OK)
+		if (tl_paramref_set_checked(&ref, m, s, pu, value * ref.p->to_si, &why) != TL_OK)
 			return tl_error_set(err, TL_ERR_INVALID, "range '%s': [%s] %s", r->name,
 					    r->section[i], why.text);
-		tl_param_set(p, (void *)obj, value * p->to_si);
 	}
 	return TL_OK;
 }
@@ -343,9 +244,8 @@ tl_ranges_read(const char *path, tl_ranges *out, tl_error *err)
 			const char *e = strchr(p, ',');
 			size_t len = e ? (size_t)(e - p) : strlen(p);
 			char one[2 * TL_NAME_MAX], type[2 * TL_NAME_MAX], label[2 * TL_NAME_MAX];
-			const section_kind *kd;
-			section_kind kbuf;   /* a seat section's kind (find_kind) */
-			const tl_param *prm;
+			tl_paramref ref;
+			tl_error why;
 			int line = tl_ini_find(sec, "section")->line;
 			if (r->nsections == TL_RANGE_MAX_SECTIONS || len >= sizeof one) {
 				st = tl_error_at(err, TL_ERR_INVALID, path, line,
@@ -354,22 +254,18 @@ tl_ranges_read(const char *path, tl_ranges *out, tl_error *err)
 			}
 			memcpy(one, p, len);
 			one[len] = '\0';
-			split_section(one, type, label, sizeof type);
+			tl_paramref_split_heading(one, type, label, sizeof type);
 			if (nkeys == 1 && r->nsections > 0)
 				memcpy(r->key[r->nsections], r->key[0], sizeof r->key[0]);
-			kd = find_kind(r->file, type, &kbuf);
-			prm = kd ? tl_params_find(kd->table, *kd->n, r->key[r->nsections]) : NULL;
-			if (kd == NULL)
-				st = tl_error_at(err, TL_ERR_INVALID, path, line,
-						 "%s: a %s file has no [%s] section", what, raw.file,
-						 type);
-			else if (prm == NULL || prm->type != TL_PT_REAL)
+			/* the section and key checked as every name of a parameter is (paramref.h) */
+			if (tl_paramref_from_section((tl_pref_file)r->file, one, r->key[r->nsections],
+						     NULL, NULL, &ref, &why) != TL_OK)
+				st = tl_error_at(err, TL_ERR_INVALID, path, line, "%s: %s", what,
+						 why.text);
+			else if (ref.p->type != TL_PT_REAL)
 				st = tl_error_at(err, TL_ERR_INVALID, path, line,
 						 "%s: [%s] has no numeric key '%s'", what, type,
 						 r->key[r->nsections]);
-			else if (kd->labelled != (label[0] != '\0'))
-				st = tl_error_at(err, TL_ERR_INVALID, path, line, "%s: [%s] %s", what,
-						 type, kd->labelled ? "needs a label" : "takes no label");
 			else
 				snprintf(r->section[r->nsections++], sizeof r->section[0], "%s%s%s",
 					 type, label[0] ? " " : "", label);
@@ -397,70 +293,88 @@ tl_ranges_read(const char *path, tl_ranges *out, tl_error *err)
 tl_status
 tl_range_parse_address(const char *address, tl_range *out, tl_error *err)
 {
-	char file[TL_NAME_MAX], sec[2 * TL_NAME_MAX], type[2 * TL_NAME_MAX],
+	char sec[2 * TL_NAME_MAX], key[TL_NAME_MAX], type[2 * TL_NAME_MAX],
 		label[2 * TL_NAME_MAX];
-	const char *colon = strchr(address, ':'), *dot;
-	const section_kind *kd;
-	section_kind kbuf;   /* a seat section's kind (find_kind) */
-	const tl_param *prm;
-	size_t len;
+	tl_pref_file file;
+	tl_paramref ref;
+	tl_error why;
+	tl_status st;
 
 	memset(out, 0, sizeof *out);
 	if (strlen(address) >= TL_NAME_MAX)
 		return tl_error_set(err, TL_ERR_INVALID, "'%s': longer than %d characters",
 				    address, TL_NAME_MAX - 1);
-	if (colon == NULL || (size_t)(colon - address) >= sizeof file)
+	if (strchr(address, ':') == NULL)
 		return tl_error_set(err, TL_ERR_INVALID,
 				    "'%s' is neither a range of the ranges file nor an address "
 				    "FILE:SECTION.KEY (seat:backrest.mass, pulse:delta_v)",
 				    address);
-	memcpy(file, address, (size_t)(colon - address));
-	file[colon - address] = '\0';
-	if (strcmp(file, "seat") == 0)
-		out->file = TL_RANGE_SEAT;
-	else if (strcmp(file, "model") == 0)
-		out->file = TL_RANGE_MODEL;
-	else if (strcmp(file, "pulse") == 0)
-		out->file = TL_RANGE_PULSE;
-	else
-		return tl_error_set(err, TL_ERR_INVALID,
-				    "'%s': the file must be seat, model or pulse, not '%s'", address,
-				    file);
-	dot = strrchr(colon + 1, '.');
-	if (dot == NULL && out->file == TL_RANGE_PULSE) {
-		snprintf(sec, sizeof sec, "pulse");
-		dot = colon;
-	} else if (dot == NULL) {
-		return tl_error_set(err, TL_ERR_INVALID, "'%s': no .KEY after the section", address);
-	} else {
-		len = (size_t)(dot - colon - 1);
-		if (len >= sizeof sec)
-			len = sizeof sec - 1;
-		memcpy(sec, colon + 1, len);
-		sec[len] = '\0';
-		for (char *q = sec; *q; q++)
-			if (*q == '/')
-				*q = ' ';
-	}
-	split_section(sec, type, label, sizeof type);
-	kd = find_kind(out->file, type, &kbuf);
-	if (kd == NULL)
-		return tl_error_set(err, TL_ERR_INVALID, "'%s': a %s file has no [%s] section",
-				    address, file, type);
-	if (strlen(dot + 1) >= TL_NAME_MAX)
-		return tl_error_set(err, TL_ERR_INVALID, "'%s': key too long", address);
-	prm = tl_params_find(kd->table, *kd->n, dot + 1);
-	if (prm == NULL || prm->type != TL_PT_REAL)
+	st = tl_paramref_split_address(address, &file, sec, sizeof sec, key, sizeof key, err);
+	if (st != TL_OK)
+		return st;
+	/* the table and key are checked here, the label's section when got or set */
+	if (tl_paramref_from_section(file, sec, key, NULL, NULL, &ref, &why) != TL_OK)
+		return tl_error_set(err, TL_ERR_INVALID, "'%s': %s", address, why.text);
+	tl_paramref_split_heading(sec, type, label, sizeof type);
+	if (ref.p->type != TL_PT_REAL)
 		return tl_error_set(err, TL_ERR_INVALID, "'%s': [%s] has no numeric key '%s'",
-				    address, type, dot + 1);
-	if (kd->labelled != (label[0] != '\0'))
-		return tl_error_set(err, TL_ERR_INVALID, "'%s': [%s] %s", address, type,
-				    kd->labelled ? "needs a label (zone upper, segment head)"
-						 : "takes no label");
+				    address, type, key);
+	out->file = (tl_range_file)file;
 	snprintf(out->name, sizeof out->name, "%s", address);
 	out->nsections = 1;
 	snprintf(out->section[0], sizeof out->section[0], "%s%s%s", type, label[0] ? " " : "",
 		 label);
-	snprintf(out->key[0], sizeof out->key[0], "%s", dot + 1);
+	snprintf(out->key[0], sizeof out->key[0], "%s", key);
+	return TL_OK;
+}
+
+/* ---- any name of a value (paramref.h) ---------------------------------- */
+
+tl_status
+tl_range_parse_name(const char *name, const tl_model *m, const tl_seat *s,
+		    const tl_ranges *known, tl_range *out, tl_error *err)
+{
+	tl_paramref ref;
+	tl_status st;
+
+	memset(out, 0, sizeof *out);
+	if (strlen(name) >= TL_NAME_MAX)
+		return tl_error_set(err, TL_ERR_INVALID, "'%s': longer than %d characters", name,
+				    TL_NAME_MAX - 1);
+	st = tl_paramref_parse(name, m, s, &ref, err);
+	if (st == TL_ERR_NOTFOUND && strpbrk(name, ".:(") == NULL) {
+		/* a bare word: a range's name misspelt, or a model key */
+		tl_suggest near;
+		tl_suggest_init(&near, name);
+		for (int i = 0; known != NULL && i < known->n; i++)
+			tl_suggest_offer(&near, known->r[i].name);
+		if (tl_suggest_best(&near) != NULL)
+			return tl_error_set(err, st,
+					    "'%s' is neither a range of the ranges file nor a "
+					    "parameter's name; did you mean '%s'?",
+					    name, tl_suggest_best(&near));
+		{
+			/* paramref's own suggestion (a model key), if it made one */
+			char mean[TL_ERROR_MAX] = "";
+			const char *d = err ? strstr(err->text, "; did you mean") : NULL;
+			if (d != NULL)
+				snprintf(mean, sizeof mean, "%s", d);
+			return tl_error_set(err, st,
+					    "'%s' is neither a range of the ranges file nor a "
+					    "parameter's name (T6.stiffness, seat.backrest.mass, "
+					    "pulse.delta_v, seat:backrest.mass)%s",
+					    name, mean);
+		}
+	}
+	if (st != TL_OK)
+		return st;
+	if (ref.p->type != TL_PT_REAL)
+		return tl_error_set(err, TL_ERR_INVALID, "'%s' is a yes/no, not a number to vary",
+				    name);
+	out->file = (tl_range_file)tl_paramref_file(&ref);
+	snprintf(out->name, sizeof out->name, "%s", name);
+	out->nsections = 1;
+	tl_paramref_heading(&ref, m, s, out->section[0], sizeof out->section[0]);
+	snprintf(out->key[0], sizeof out->key[0], "%s", ref.p->key);
 	return TL_OK;
 }
