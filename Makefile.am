@@ -408,8 +408,8 @@ tests_fuzz_replay_lesson_SOURCES = tests/fuzz/fuzz_lesson.c tests/fuzz/replay.c 
 tests_fuzz_replay_lesson_LDADD = $(LESSON_LIBS)
 tests_fuzz_replay_expr_SOURCES = tests/fuzz/fuzz_expr.c tests/fuzz/replay.c tests/fuzz/fuzz.h
 tests_fuzz_replay_expr_LDADD = $(LESSON_LIBS)
-TESTS += tests/fuzz_replay.sh
-EXTRA_DIST += tests/fuzz_replay.sh tests/fuzz/seeds.sh tests/fuzz/README tests/fuzz/crashes
+TESTS += tests/fuzz_replay.sh tests/sweep_slurm.sh
+EXTRA_DIST += tests/fuzz_replay.sh tests/sweep_slurm.sh tests/fuzz/seeds.sh tests/fuzz/README tests/fuzz/crashes
 
 FUZZ_CFLAGS = -g -O1 -fno-omit-frame-pointer -fsanitize=address,undefined \
 	-fno-sanitize-recover=undefined

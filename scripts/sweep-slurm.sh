@@ -3,9 +3,9 @@
 # shard K/N of the design (`torsolab sweep --shard K/N`), one core each;
 # merge the shards when the array is done.  doc/studies.md.
 #
-# NOT RUN HERE: no Slurm installation was available where this was written,
-# so this script has been checked by reading and by running its body by hand
-# with SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT set, not under sbatch.
+# Run under sbatch on a one-node Slurm (Debian's slurm-wlm 22.05, one
+# machine as controller and node) by tests/sweep_slurm.sh, which skips where
+# no Slurm answers (CI); not run on a multi-node cluster.
 #
 # Submit (N = 8 shards: tasks 0 to 7), then merge after the array:
 #     sbatch --array=0-7 scripts/sweep-slurm.sh
