@@ -10,6 +10,7 @@
 #include "core/units.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define TQ (TL_CSV_TRIM | TL_CSV_QUOTES)
@@ -95,9 +96,50 @@ test_units(void)
 	CHECK(tl_csv_unit("time", NULL, TL_Q_TIME, 0) == 0.0, "no suffix");
 }
 
+/* The writer is the splitter's inverse: a text written and split back is
+ * the text; an exact real reads back as the same double, in the fewest of
+ * 15 to 17 digits. */
+static void
+test_write(void)
+{
+	static const char *texts[] = { "plain", "a, b", "say \"hi\"", "two\nlines", "", "\"",
+				       "a,\"b\",c" };
+	static const double reals[] = { 0.04, 0.1 + 0.2, 1.0 / 3, -2.5e-300, 6.02214076e23,
+					5e-324, 0.0 };
+	for (size_t i = 0; i < sizeof texts / sizeof texts[0]; i++) {
+		char buf[256], *field[4];
+		FILE *fp = fmemopen(buf, sizeof buf, "w");
+		int n;
+		CHECK(fp != NULL, "fmemopen");
+		if (fp == NULL)
+			return;
+		tl_csv_put_text(fp, texts[i]);
+		fputs(",x", fp);
+		fclose(fp);
+		if (strchr(texts[i], '\n'))
+			continue;   /* a line end is quoted, but the splitter reads one line */
+		n = tl_csv_split(buf, field, 4, TL_CSV_QUOTES);
+		CHECK(n == 2 && strcmp(field[0], texts[i]) == 0 && strcmp(field[1], "x") == 0,
+		      "text %zu round-trips ('%s')", i, n > 0 ? field[0] : "");
+	}
+	for (size_t i = 0; i < sizeof reals / sizeof reals[0]; i++) {
+		char buf[64];
+		tl_csv_real_exact(reals[i], buf, sizeof buf);
+		CHECK(strtod(buf, NULL) == reals[i], "%s reads back exactly", buf);
+	}
+	{
+		char buf[64];
+		tl_csv_real_exact(0.04, buf, sizeof buf);
+		CHECK(strcmp(buf, "0.04") == 0, "0.04 stays 0.04 (%s)", buf);
+		tl_csv_real_exact(0.1 + 0.2, buf, sizeof buf);
+		CHECK(strcmp(buf, "0.30000000000000004") == 0, "0.1 + 0.2 needs 17 digits (%s)", buf);
+	}
+}
+
 int
 main(void)
 {
+	test_write();
 	test_split();
 	test_count();
 	test_units();

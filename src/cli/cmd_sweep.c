@@ -90,11 +90,7 @@ catch_stop(void)
 void
 sweep_fmt_exact(double v, char *buf, size_t size)
 {
-	for (int d = 15; d <= 17; d++) {
-		snprintf(buf, size, "%.*g", d, v);
-		if (strtod(buf, NULL) == v)
-			return;
-	}
+	tl_csv_real_exact(v, buf, size);
 }
 
 static const char *

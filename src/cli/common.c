@@ -4,6 +4,7 @@
  */
 #include "config.h"
 #include "cli.h"
+#include "../core/csv.h"
 #include "../core/datapath.h"
 #include "../core/fileio.h"
 #include "../core/strbuf.h"
@@ -370,15 +371,5 @@ cli_load_comparisons(const tl_model *m, tl_targets *targets, int *have_targets,
 void
 cli_csv_string(FILE *fp, const char *s)
 {
-	if (strpbrk(s, ",\"\n\r") == NULL) {
-		fputs(s, fp);
-		return;
-	}
-	fputc('"', fp);
-	for (; *s; s++) {
-		if (*s == '"')
-			fputc('"', fp);
-		fputc(*s, fp);
-	}
-	fputc('"', fp);
+	tl_csv_put_text(fp, s);
 }

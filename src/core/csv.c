@@ -6,6 +6,8 @@
 #include "units.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <stddef.h>
 #include <string.h>
 #include <strings.h>
@@ -125,4 +127,30 @@ tl_csv_unit(const char *name, const char *base, tl_quantity q, unsigned flags)
 			return suffixes[q][i].to_si;
 	}
 	return 0;
+}
+
+void
+tl_csv_put_text(FILE *fp, const char *s)
+{
+	if (strpbrk(s, ",\"\n\r") == NULL) {
+		fputs(s, fp);
+		return;
+	}
+	fputc('"', fp);
+	for (; *s; s++) {
+		if (*s == '"')
+			fputc('"', fp);
+		fputc(*s, fp);
+	}
+	fputc('"', fp);
+}
+
+void
+tl_csv_real_exact(double v, char *buf, size_t size)
+{
+	for (int d = 15; d <= 17; d++) {
+		snprintf(buf, size, "%.*g", d, v);
+		if (strtod(buf, NULL) == v)
+			return;
+	}
 }

@@ -23,6 +23,9 @@
 #ifndef TL_CSV_H
 #define TL_CSV_H
 
+#include <stddef.h>
+#include <stdio.h>
+
 enum {
 	TL_CSV_TRIM = 1u << 0,    /* drop blanks around fields */
 	TL_CSV_QUOTES = 1u << 1,  /* "..." fields with "" escapes */
@@ -56,5 +59,17 @@ typedef enum tl_quantity {
  * compares ignoring case (the pulse reader's rule).
  */
 double tl_csv_unit(const char *name, const char *base, tl_quantity q, unsigned flags);
+
+/*
+ * The writer's two rules, the splitter's inverse (every CSV torsolab writes
+ * with text or exact values: sweep rows, compare --csv, the application's
+ * sweep export):
+ *   tl_csv_put_text  a text field as it is, or quoted ("...", "" for a
+ *                    quote) when it holds a comma, a quote or a line end;
+ *   tl_csv_real_exact  the shortest %.Ng, N = 15 to 17, that reads back as
+ *                    v exactly (0.04 stays "0.04"; a value is the run's).
+ */
+void tl_csv_put_text(FILE *fp, const char *s);
+void tl_csv_real_exact(double v, char *buf, size_t size);
 
 #endif

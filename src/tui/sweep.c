@@ -6,6 +6,7 @@
  */
 #include "config.h"
 #include "sweep.h"
+#include "../core/csv.h"
 #include "../core/analysis.h"
 #include "../core/fileio.h"
 #include "../core/paper.h"
@@ -560,34 +561,7 @@ fail:
 	return NULL;
 }
 
-/* ---- the CSV ---------------------------------------------------------------------------------- */
-
-/* The shortest %.Ng (15 to 17 digits) that reads back as v: sweep's value columns. */
-static void
-fmt_exact(double v, char *buf, size_t size)
-{
-	for (int d = 15; d <= 17; d++) {
-		snprintf(buf, size, "%.*g", d, v);
-		if (strtod(buf, NULL) == v)
-			return;
-	}
-}
-
-static void
-csv_string(FILE *fp, const char *s)
-{
-	if (strpbrk(s, ",\"\n\r") == NULL) {
-		fputs(s, fp);
-		return;
-	}
-	fputc('"', fp);
-	for (; *s; s++) {
-		if (*s == '"')
-			fputc('"', fp);
-		fputc(*s, fp);
-	}
-	fputc('"', fp);
-}
+/* ---- the CSV (core/csv.h's writer rules) ------------------------------------------------------ */
 
 static void
 num(FILE *fp, double v)
@@ -603,7 +577,7 @@ write_row(FILE *fp, long run, const tui_sweep_point *pt)
 {
 	char v[40];
 
-	fmt_exact(pt->value, v, sizeof v);
+	tl_csv_real_exact(pt->value, v, sizeof v);
 	fprintf(fp, "%ld,%s", run, v);
 	for (int t = 0; t < TUI_SWEEP_NTORSO; t++) {
 		const tl_impact_metrics *m = &pt->m[t];
@@ -611,7 +585,7 @@ write_row(FILE *fp, long run, const tui_sweep_point *pt)
 			num(fp, pt->ok ? tl_metric_defs[r].get(m) : NAN);
 		fputc(',', fp);
 		if (pt->ok)
-			csv_string(fp, tl_rot_pattern_name(m->rot_pattern));
+			tl_csv_put_text(fp, tl_rot_pattern_name(m->rot_pattern));
 		fprintf(fp, ",%s", pt->ok && m->nkm.max > 0 ? tl_nkm_case_names[m->nkm.which] : "");
 	}
 	if (pt->ok) {
@@ -631,7 +605,7 @@ write_row(FILE *fp, long run, const tui_sweep_point *pt)
 			if (*c == '\n' || *c == '\r')
 				*c = ' ';
 		fputs(",,,,,,,,", fp);
-		csv_string(fp, one);
+		tl_csv_put_text(fp, one);
 		fputc('\n', fp);
 	}
 }
@@ -649,8 +623,8 @@ tui_sweep_write_csv(const tui_sweep *sw, const char *path, int overwrite, tl_err
 	fp = open_memstream(&text, &size);
 	if (fp == NULL)
 		return tl_error_set(err, TL_ERR_NOMEM, "out of memory for the CSV");
-	fmt_exact(sw->range.low, lo, sizeof lo);
-	fmt_exact(sw->range.high, hi, sizeof hi);
+	tl_csv_real_exact(sw->range.low, lo, sizeof lo);
+	tl_csv_real_exact(sw->range.high, hi, sizeof hi);
 	fprintf(fp, "# torsolab %s application sweep: the rows of the command below "
 		"(torsolab(1), SWEEP FILES), for the model and seat on screen\n", PACKAGE_VERSION);
 	fprintf(fp, "# command: torsolab sweep --design grid --torso both --vary '%s=%s:%s:%d'\n",
@@ -658,14 +632,14 @@ tui_sweep_write_csv(const tui_sweep *sw, const char *path, int overwrite, tl_err
 	fprintf(fp, "# value %s: %s [%s] %s from %s to %s%s%s (%s); on screen ", sw->range.name,
 		tl_range_file_name(sw->range.file), sw->range.section[0], sw->range.key[0], lo, hi,
 		sw->unit[0] ? " " : "", sw->unit, sw->label);
-	fmt_exact(sw->current, lo, sizeof lo);
+	tl_csv_real_exact(sw->current, lo, sizeof lo);
 	fprintf(fp, "%s\n", lo);
 	fprintf(fp, "# points: %d of %d%s\n", sw->done, sw->npoints,
 		sw->state == TUI_SWEEP_DONE	   ? ""
 		: sw->state == TUI_SWEEP_RUNNING ? " (written while the sweep ran)"
 						 : " (stopped before the end)");
 	fputs("run,", fp);
-	csv_string(fp, sw->range.name);
+	tl_csv_put_text(fp, sw->range.name);
 	for (int t = 0; t < TUI_SWEEP_NTORSO; t++) {
 		for (size_t r = 0; r < tl_metric_ndefs; r++)
 			fprintf(fp, ",%s.%s", torso_name[t], tl_metric_defs[r].name);
