@@ -8,6 +8,10 @@
  *   setup     placement and settling (tl_impact_alloc), once per model/seat edit
  *   compare   what `torsolab compare` computes: both torsos set up, run and
  *             measured (no printing)
+ *   sweep run one run of a study as `torsolab sweep` makes it (tl_study_impact:
+ *             set up, settle, run, metrics, free; the flexible torso), and
+ *             the runs per second on one core that follow from its median;
+ *             goal (issue 11): <= 2.5 ms, >= 400 runs/s
  * Each for the flexible and the rigid torso where it applies.
  */
 #include "config.h"
@@ -16,6 +20,7 @@
 #include "core/impact.h"
 #include "core/metrics.h"
 #include "core/pulse.h"
+#include "core/study.h"
 
 #include <stdio.h>
 
@@ -121,6 +126,22 @@ main(void)
 	}
 	printf("compare: both torsos set up, run, measured median %8.3f ms\n",
 	       1e3 * bench_median(t, RUNS));
+	{
+		tl_impact_opts o;
+		double med;
+		tl_impact_opts_default(&o);
+		for (int r = 0; r < RUNS; r++) {
+			double t0 = bench_now();
+			if (tl_study_impact(&m, &s, &p, &o, &mt, &err) != TL_OK) {
+				fprintf(stderr, "bench_impact: %s\n", err.text);
+				return 1;
+			}
+			t[r] = bench_now() - t0;
+		}
+		med = bench_median(t, RUNS);
+		printf("sweep run (flexible): set up, settle, run, metrics median %8.3f ms = %6.1f "
+		       "runs/s on one core (goal 2.5 ms, 400 runs/s)\n", 1e3 * med, 1.0 / med);
+	}
 	tl_pulse_done(&p);
 	return 0;
 }

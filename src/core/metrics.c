@@ -82,12 +82,62 @@ tl_metrics_filter(const tl_impact *w, double *out, tl_error *err)
 	return st;
 }
 
-/* Column c of the filtered data into x. */
-static void
-column(const double *f, int nc, int ns, int c, double *x)
+/*
+ * Channel name of the run into x (ns values; 0 when the run has no such
+ * channel), filtered with its class unless raw - the same arithmetic as
+ * tl_metrics_filter on that column, so the figures do not depend on which
+ * path filtered it.  work: nwork doubles for tl_cfc_apply.
+ */
+static tl_status
+fetch(const tl_impact *w, int raw, const char *name, double *x, double *work, size_t nwork,
+      tl_error *err)
 {
+	const int nc = tl_impact_nchannels(w), ns = tl_impact_nsamples(w);
+	const int c = tl_impact_find_channel(w, name);
+	const double *d = tl_impact_data(w);
+	const tl_channel *ch;
+	tl_cfc f;
+	tl_status st;
+
 	for (int i = 0; i < ns; i++)
-		x[i] = c >= 0 ? f[(size_t)i * nc + c] : 0.0;
+		x[i] = c >= 0 ? d[(size_t)i * nc + c] : 0.0;
+	if (raw || c < 0 || (ch = tl_impact_channel(w, c))->cfc == 0)
+		return TL_OK;
+	st = tl_cfc_init(&f, ch->cfc, 1.0 / tl_impact_rate(w), err);
+	if (st != TL_OK)
+		return st;
+	return tl_cfc_apply(&f, x, x, (size_t)ns, work, nwork, err);
+}
+
+/*
+ * The classes of every channel at the run's rate, in channel order, as
+ * tl_metrics_filter checks them (so a rate too low for a class fails with
+ * the same message whichever channels the figures read); *nwork gets the
+ * largest filter workspace.
+ */
+static tl_status
+check_classes(const tl_impact *w, size_t *nwork, tl_error *err)
+{
+	const int nc = tl_impact_nchannels(w), ns = tl_impact_nsamples(w);
+
+	*nwork = 0;
+	for (int c = 0; c < nc; c++) {
+		const tl_channel *ch = tl_impact_channel(w, c);
+		tl_cfc f;
+		tl_status st;
+		size_t need;
+
+		if (ch->cfc == 0)
+			continue;
+		st = tl_cfc_init(&f, ch->cfc, 1.0 / tl_impact_rate(w), err);
+		if (st != TL_OK)
+			return tl_error_set(err, st, "channel %s needs CFC %d: %s", ch->name, ch->cfc,
+					    err ? err->text : "");
+		need = tl_cfc_work_size(&f, (size_t)ns);
+		if (need > *nwork)
+			*nwork = need;
+	}
+	return TL_OK;
 }
 
 static void
@@ -178,9 +228,10 @@ rise_none(tl_rise *r)
 static tl_status
 compute(const tl_impact *w, int raw, tl_impact_metrics *m, tl_error *err)
 {
-	const int nc = tl_impact_nchannels(w), ns = tl_impact_nsamples(w);
+	const int ns = tl_impact_nsamples(w);
 	const double dt = 1.0 / tl_impact_rate(w);
-	double *f, *a, *b;
+	double *a, *b, *work;
+	size_t nwork = 0;
 	tl_extrema e;
 	tl_status st = TL_OK;
 
@@ -188,35 +239,31 @@ compute(const tl_impact *w, int raw, tl_impact_metrics *m, tl_error *err)
 	m->filtered = !raw;
 	if (ns < 2)
 		return tl_error_set(err, TL_ERR_RANGE, "metrics: the run has no samples yet");
-	f = malloc(((size_t)ns * (size_t)nc + 2 * (size_t)ns) * sizeof(double));
-	if (f == NULL)
+	/* only the channels the figures read, one column at a time: two
+	 * columns and the filter's workspace, not a filtered copy of the run */
+	if (!raw && (st = check_classes(w, &nwork, err)) != TL_OK)
+		return st;
+	a = malloc((2 * (size_t)ns + nwork) * sizeof(double));
+	if (a == NULL)
 		return tl_error_set(err, TL_ERR_NOMEM, "out of memory for the metrics");
-	a = f + (size_t)ns * (size_t)nc;
 	b = a + ns;
-	if (raw)
-		memcpy(f, tl_impact_data(w), (size_t)ns * (size_t)nc * sizeof(double));
-	else
-		st = tl_metrics_filter(w, f, err);
-#define CH(name) tl_impact_find_channel(w, name)
+	work = b + ns;
 /* a figure of channel name: computed unless the run is raw and name is filtered */
 #define HAVE(name) (st == TL_OK && !(raw && filtered_channel(w, name)))
+#define GET(name, x) fetch(w, raw, name, x, work, nwork, err)
 #define EXT(name)                                                                    \
-	(column(f, nc, ns, CH(name), a), tl_crit_extrema(a, (size_t)ns, dt, &e, err))
+	((st = GET(name, a)) == TL_OK ? tl_crit_extrema(a, (size_t)ns, dt, &e, err) : st)
 	rise_none(&m->t1_rise);
 	rise_none(&m->t1_sled_rise);
 	m->t1_az_max = m->neck_fx_max = m->neck_fx_min = m->neck_fz_max = NAN;
 	m->neck_my_max = m->neck_my_min = NAN;
 	m->nic.max = m->nic.t_max = NAN;
 	m->nkm.max = NAN;
-	if (HAVE("t1_ax")) {
-		column(f, nc, ns, CH("t1_ax"), a);
+	if (HAVE("t1_ax") && (st = GET("t1_ax", a)) == TL_OK)
 		st = rise(a, ns, dt, "T1 x-acceleration (T1 frame, CFC 60)", &m->t1_rise, err);
-	}
-	if (HAVE("t1_ax_sled")) {
-		column(f, nc, ns, CH("t1_ax_sled"), a);
+	if (HAVE("t1_ax_sled") && (st = GET("t1_ax_sled", a)) == TL_OK)
 		st = rise(a, ns, dt, "T1 x-acceleration (along sled x, CFC 60)", &m->t1_sled_rise,
 			  err);
-	}
 	if (HAVE("t1_az") && (st = EXT("t1_az")) == TL_OK)
 		m->t1_az_max = e.max;
 	if (st == TL_OK && (st = EXT("c1_t1_dx")) == TL_OK) {
@@ -264,32 +311,25 @@ compute(const tl_impact *w, int raw, tl_impact_metrics *m, tl_error *err)
 		m->neck_my_max = e.max;
 		m->neck_my_min = e.min;
 	}
-	if (HAVE("f_head_restraint")) {
-		column(f, nc, ns, CH("f_head_restraint"), a);
+	if (HAVE("f_head_restraint") && (st = GET("f_head_restraint", a)) == TL_OK)
 		st = tl_crit_thrc(a, (size_t)ns, dt, TL_THRC_THRESHOLD, &m->thrc, err);
-	}
-	if (HAVE("t1_ax") && HAVE("head_ax")) {
-		column(f, nc, ns, CH("t1_ax"), a);
-		column(f, nc, ns, CH("head_ax"), b);
+	if (HAVE("t1_ax") && HAVE("head_ax") && (st = GET("t1_ax", a)) == TL_OK &&
+	    (st = GET("head_ax", b)) == TL_OK)
 		st = tl_crit_nic(a, b, (size_t)ns, dt, m->thrc.contact ? m->thrc.t_end : -1.0, NULL,
 				 &m->nic, err);
-	}
-	if (HAVE("neck_fx") && HAVE("neck_my")) {
-		column(f, nc, ns, CH("neck_fx"), a);
-		column(f, nc, ns, CH("neck_my"), b);
+	if (HAVE("neck_fx") && HAVE("neck_my") && (st = GET("neck_fx", a)) == TL_OK &&
+	    (st = GET("neck_my", b)) == TL_OK)
 		st = tl_crit_nkm(a, b, (size_t)ns, dt, NULL, NULL, NULL, &m->nkm, err);
-	}
 	/* the rebound starts at T-HRC: none without it (raw: T-HRC is not computed) */
-	if (st == TL_OK && m->thrc.contact) {
-		column(f, nc, ns, CH("head_vx"), a);
+	if (st == TL_OK && m->thrc.contact && (st = GET("head_vx", a)) == TL_OK) {
 		st = tl_crit_rebound(a, NULL, (size_t)ns, dt, m->thrc.t_start, &m->rebound, err);
 		m->have_rebound = st == TL_OK;
 	}
 #undef EXT
+#undef GET
 #undef HAVE
-#undef CH
 	m->energy_error = tl_impact_get_info(w)->energy_error;
-	free(f);
+	free(a);
 	return st;
 }
 

@@ -120,8 +120,12 @@ typedef struct tl_impact_metrics {
 tl_status tl_metrics_filter(const tl_impact *w, double *out, tl_error *err);
 
 /*
- * The metrics of a finished run (allocates a filtered copy once and frees
- * it).  Errors from filtering or the criteria pass up.
+ * The metrics of a finished run.  Only the channels the figures read are
+ * filtered, one column at a time, with the same arithmetic as
+ * tl_metrics_filter (so the figures equal those of the filtered table
+ * bit for bit); it allocates two columns and the filter's workspace and
+ * frees them.  The classes of every channel are checked first, as
+ * tl_metrics_filter does.  Errors from filtering or the criteria pass up.
  */
 tl_status tl_metrics_compute(const tl_impact *w, tl_impact_metrics *m, tl_error *err);
 
