@@ -75,7 +75,8 @@ typedef struct kout {
  * t = 0 from y0; step advances one accepted step, not past t_limit; t and y
  * the current time and state; dense fills y (all states) and dy[n..2n-1]
  * (q'') at ts within the last step from the continuous extension; counts
- * copies the step, rejection and evaluation counts into info.
+ * copies the step, rejection and evaluation counts into info; set_hmax
+ * sets the largest step (the next steps' limit; reset keeps it).
  */
 typedef struct impact_method {
 	const char *name;
@@ -87,10 +88,13 @@ typedef struct impact_method {
 	const double *(*y)(const tl_impact *w);
 	void (*dense)(tl_impact *w, double ts, double *y, double *dy);
 	void (*counts)(const tl_impact *w, tl_impact_info *info);
+	void (*set_hmax)(tl_impact *w, double hmax);
 } impact_method;
 
 /* The row of method m, NULL when m is not a method (impact_ode.c). */
 const impact_method *impact_method_of(tl_ode_method m);
+/* The largest step of a run, s (impact_ode.c H_MAX). */
+double impact_hmax(void);
 
 struct tl_impact {
 	tl_impact_opts opt;

@@ -21,7 +21,8 @@
 #include <string.h>
 
 #define H_MIN 1e-10                /* s: smaller steps mean divergence */
-#define H_MAX 2e-3                 /* s: nothing in the pulse is skipped */
+#define H_MAX 2e-3                 /* s: nothing in the pulse is skipped (impact_settle.c
+				      lifts it while settling: no pulse then) */
 #define H_START 1e-5               /* s: first step proposal */
 
 /*
@@ -189,6 +190,12 @@ ark_counts(const tl_impact *w, tl_impact_info *info)
 	info->nfev = w->ark.nfev;
 }
 
+static void
+ark_set_hmax(tl_impact *w, double hmax)
+{
+	w->ark.hmax = hmax;
+}
+
 /* ---- Dormand-Prince 5(4) ------------------------------------------------ */
 
 static tl_status
@@ -244,6 +251,12 @@ dopri_counts(const tl_impact *w, tl_impact_info *info)
 	info->nfev = w->ode.nfev;
 }
 
+static void
+dopri_set_hmax(tl_impact *w, double hmax)
+{
+	w->ode.hmax = hmax;
+}
+
 /* ---- the table ---------------------------------------------------------- */
 
 static const impact_method method_ark = {
@@ -256,6 +269,7 @@ static const impact_method method_ark = {
 	.y = ark_y,
 	.dense = ark_dense,
 	.counts = ark_counts,
+	.set_hmax = ark_set_hmax,
 };
 
 static const impact_method method_dopri = {
@@ -268,6 +282,7 @@ static const impact_method method_dopri = {
 	.y = dopri_y,
 	.dense = dopri_dense,
 	.counts = dopri_counts,
+	.set_hmax = dopri_set_hmax,
 };
 
 /* indexed by tl_ode_method (impact.h) */
@@ -277,6 +292,12 @@ static const impact_method *const impact_methods[] = {
 };
 _Static_assert(sizeof impact_methods / sizeof impact_methods[0] == TL_ODE_DOPRI + 1,
 	       "one row of impact_methods for every tl_ode_method");
+
+double
+impact_hmax(void)
+{
+	return H_MAX;
+}
 
 const impact_method *
 impact_method_of(tl_ode_method m)

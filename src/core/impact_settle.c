@@ -19,6 +19,12 @@
 #define SETTLE_FD 1e-7             /* finite-difference step of the Jacobian (m, rad) */
 #define SETTLE_TOL 1e-8            /* converged when max |Q| < this (N, N m) */
 #define SETTLE_MAX_STEP 0.01       /* largest Newton update (m, rad) */
+/* the largest integrator step while settling, s: the run's H_MAX (2 ms)
+ * keeps a step from skipping a feature of the pulse, and there is no pulse
+ * here, so the error control alone decides (about 40 steps over
+ * SETTLE_TIME instead of the 300 that 2 ms imposes; the settled state
+ * moves by the integrator's tolerance, see impact_settle) */
+#define SETTLE_H_MAX 0.03
 
 /*
  * Tangential coordinate of every contact point along its surface (backrest
@@ -88,11 +94,13 @@ max_abs(const double *v, int n)
  * Settling under gravity, before the pulse (it does not depend on it):
  *  1. damped dynamics from the placed posture (all contacts touching at zero
  *     force): the body sinks into the foam with SETTLE_DAMPING added to
- *     every coordinate (mass-proportional), for SETTLE_TIME; friction builds
- *     up along the way and holds the body where it sits (stiction, (6));
+ *     every coordinate (mass-proportional), for SETTLE_TIME, steps up to
+ *     SETTLE_H_MAX; friction builds up along the way and holds the body
+ *     where it sits (stiction, (6));
  *  2. Newton polish of the static equilibrium Q(q; w(q)) = 0, the friction
  *     states following the small slip elastically (presliding, above),
- *     central-difference Jacobian, residual line search; so the settled
+ *     central-difference Jacobian (kept over the clipped steps of a long
+ *     walk, fresh near the rest point), residual line search; so the settled
  *     state is an exact rest point of the equations: q' = 0 gives q'' = 0
  *     and w' = 0.
  * y gets the settled state (coordinates, zero velocities and energies,
@@ -104,6 +112,8 @@ impact_settle(tl_impact *w, double *y, tl_error *err)
 	const int n = w->n;
 	double *q = y, *fw = y + 2 * n + NENERGY;
 	double Q[MAXDOF], Qp[MAXDOF], Qm[MAXDOF], A[MAXDOF * MAXDOF], dq[MAXDOF], qt[MAXDOF];
+	double J[MAXDOF * MAXDOF];
+	int have_jac = 0, fresh = 0;       /* J holds a Jacobian; taken at the current q */
 	double w0[TL_OCC_MAX_POINTS + 1], tpos0[TL_OCC_MAX_POINTS + 1];
 	tl_status st;
 	int it;
@@ -112,9 +122,11 @@ impact_settle(tl_impact *w, double *y, tl_error *err)
 		y[i] = 0.0;
 	w->accel = NULL;
 	w->settling = 1;
+	w->method->set_hmax(w, SETTLE_H_MAX);
 	st = w->method->reset(w, y, err);
 	while (st == TL_OK && w->method->t(w) < SETTLE_TIME)
 		st = w->method->step(w, SETTLE_TIME, err);
+	w->method->set_hmax(w, impact_hmax());
 	w->settling = 0;
 	if (st != TL_OK)
 		return tl_error_set(err, st, "settling under gravity: %s", err ? err->text : "");
@@ -128,32 +140,44 @@ impact_settle(tl_impact *w, double *y, tl_error *err)
 		return st;
 	for (it = 1; it <= SETTLE_MAX_ITER; it++) {
 		double r0 = max_abs(Q, n), step = 1.0, dmax;
+		int clipped = 0;
 
 		if (r0 < SETTLE_TOL)
 			break;
-		for (int j = 0; j < n; j++) {
-			double save = q[j];
-			q[j] = save + SETTLE_FD;
-			st = statics(w, q, w0, tpos0, Qp, err);
-			if (st == TL_OK) {
-				q[j] = save - SETTLE_FD;
-				st = statics(w, q, w0, tpos0, Qm, err);
+		if (!have_jac) {
+			for (int j = 0; j < n; j++) {
+				double save = q[j];
+				q[j] = save + SETTLE_FD;
+				st = statics(w, q, w0, tpos0, Qp, err);
+				if (st == TL_OK) {
+					q[j] = save - SETTLE_FD;
+					st = statics(w, q, w0, tpos0, Qm, err);
+				}
+				q[j] = save;
+				if (st != TL_OK)
+					return st;
+				for (int i = 0; i < n; i++)
+					J[i * n + j] = (Qp[i] - Qm[i]) / (2.0 * SETTLE_FD);
 			}
-			q[j] = save;
-			if (st != TL_OK)
-				return st;
-			for (int i = 0; i < n; i++)
-				A[i * n + j] = (Qp[i] - Qm[i]) / (2.0 * SETTLE_FD);
+			have_jac = fresh = 1;
 		}
+		memcpy(A, J, sizeof(double) * (size_t)(n * n));
 		for (int i = 0; i < n; i++)
 			dq[i] = -Q[i];
-		if (tl_dense_lu_solve(n, A, dq) != 0)
+		if (tl_dense_lu_solve(n, A, dq) != 0) {
+			if (!fresh) {          /* an old Jacobian: take a new one */
+				have_jac = 0;
+				continue;
+			}
 			return tl_error_set(err, TL_ERR_SINGULAR,
 					    "settling: the static stiffness matrix is singular");
+		}
 		dmax = max_abs(dq, n);
-		if (dmax > SETTLE_MAX_STEP)
+		if (dmax > SETTLE_MAX_STEP) {
+			clipped = 1;
 			for (int i = 0; i < n; i++)
 				dq[i] *= SETTLE_MAX_STEP / dmax;
+		}
 		for (;;) {
 			for (int i = 0; i < n; i++)
 				qt[i] = q[i] + step * dq[i];
@@ -162,13 +186,27 @@ impact_settle(tl_impact *w, double *y, tl_error *err)
 				break;
 			step *= 0.5;
 			if (step < 1e-6)
-				return tl_error_set(err, TL_ERR_NOCONV,
-						    "settling: the static polish stalls at a "
-						    "generalised force of %.3g",
-						    r0);
+				break;
+		}
+		if (step < 1e-6) {
+			if (!fresh) {
+				have_jac = 0;
+				continue;
+			}
+			return tl_error_set(err, TL_ERR_NOCONV,
+					    "settling: the static polish stalls at a "
+					    "generalised force of %.3g",
+					    r0);
 		}
 		memcpy(q, qt, (size_t)n * sizeof(double));
 		memcpy(Q, Qp, (size_t)n * sizeof(double));
+		/* the Jacobian is kept while the steps are clipped and taken
+		 * whole: far from the rest point (a soft direction the damped
+		 * phase has not finished) only the direction matters, and one
+		 * Jacobian (2 n evaluations) serves the whole walk; near it,
+		 * a fresh one every iteration gives Newton's quadratic close */
+		have_jac = clipped && step == 1.0;
+		fresh = 0;
 	}
 	if (it > SETTLE_MAX_ITER)
 		return tl_error_set(err, TL_ERR_NOCONV,
