@@ -257,6 +257,7 @@ check_PROGRAMS = \
 	tests/test_dopri \
 	tests/test_ark \
 	tests/test_impact \
+	tests/test_impact_fast \
 	tests/test_dense \
 	tests/test_ranges \
 	tests/test_paper \
@@ -290,6 +291,8 @@ tests_test_ark_SOURCES = tests/test_ark.c tests/check.h
 tests_test_ark_LDADD = $(CORE_LIBS)
 tests_test_impact_SOURCES = tests/test_impact.c tests/check.h
 tests_test_impact_LDADD = $(CORE_LIBS)
+tests_test_impact_fast_SOURCES = tests/test_impact_fast.c tests/check.h
+tests_test_impact_fast_LDADD = $(CORE_LIBS)
 tests_test_dense_SOURCES = tests/test_dense.c tests/check.h
 tests_test_dense_LDADD = $(CORE_LIBS)
 tests_test_ranges_SOURCES = tests/test_ranges.c tests/check.h

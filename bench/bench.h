@@ -17,6 +17,20 @@ bench_now(void)
 	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/*
+ * The calling thread's CPU time, s: on a shared machine (more runnable
+ * processes than cores) the wall clock also counts the time others had
+ * the core; this does not (caches and memory bandwidth are still shared).
+ */
+static inline double
+bench_cpu_now(void)
+{
+	struct timespec ts;
+
+	clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 static int
 bench_cmp(const void *a, const void *b)
 {

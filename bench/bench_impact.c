@@ -8,10 +8,11 @@
  *   setup     placement and settling (tl_impact_alloc), once per model/seat edit
  *   compare   what `torsolab compare` computes: both torsos set up, run and
  *             measured (no printing)
- *   sweep run one run of a study as `torsolab sweep` makes it (tl_study_impact:
- *             set up, settle, run, metrics, free; the flexible torso), and
- *             the runs per second on one core that follow from its median;
- *             goal (issue 11): <= 2.5 ms, >= 400 runs/s
+ *   sweep run one run of a study as `torsolab sweep` makes it (tl_study_impact
+ *             on a kept workspace: set up, settle, run, metrics; the flexible
+ *             torso), and the runs per second on one core that follow from
+ *             its median, in wall-clock and in CPU time (bench.h: the machine
+ *             may be shared); goal (issue 11): <= 2.5 ms, >= 400 runs/s
  * Each for the flexible and the rigid torso where it applies.
  */
 #include "config.h"
@@ -128,19 +129,26 @@ main(void)
 	       1e3 * bench_median(t, RUNS));
 	{
 		tl_impact_opts o;
+		tl_impact *ws = NULL;      /* kept from run to run, as a sweep's worker does */
 		double med;
 		tl_impact_opts_default(&o);
+		static double c[RUNS];
 		for (int r = 0; r < RUNS; r++) {
-			double t0 = bench_now();
-			if (tl_study_impact(&m, &s, &p, &o, &mt, &err) != TL_OK) {
+			double t0 = bench_now(), c0 = bench_cpu_now();
+			if (tl_study_impact(&m, &s, &p, &o, &ws, &mt, &err) != TL_OK) {
 				fprintf(stderr, "bench_impact: %s\n", err.text);
 				return 1;
 			}
 			t[r] = bench_now() - t0;
+			c[r] = bench_cpu_now() - c0;
 		}
+		tl_impact_free(ws);
 		med = bench_median(t, RUNS);
 		printf("sweep run (flexible): set up, settle, run, metrics median %8.3f ms = %6.1f "
 		       "runs/s on one core (goal 2.5 ms, 400 runs/s)\n", 1e3 * med, 1.0 / med);
+		med = bench_median(c, RUNS);
+		printf("sweep run (flexible): the same in CPU time    median %8.3f ms = %6.1f "
+		       "runs/s\n", 1e3 * med, 1.0 / med);
 	}
 	tl_pulse_done(&p);
 	return 0;

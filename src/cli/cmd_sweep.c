@@ -188,7 +188,7 @@ typedef struct sweep_inputs {
 
 static void
 run_point(const tl_study *s, const sweep_args *a, const sweep_inputs *in, long run,
-	  tl_model *m, tl_seat *seat, tl_pulse *p, char **row)
+	  tl_model *m, tl_seat *seat, tl_pulse *p, tl_impact **ws, char **row)
 {
 	tl_impact_metrics mt[2];
 	tl_error err;
@@ -210,7 +210,7 @@ run_point(const tl_study *s, const sweep_args *a, const sweep_inputs *in, long r
 		o.rate = a->rate;
 		o.duration = a->duration / 1e3;
 		o.tol = a->tol;
-		if (tl_study_impact(m, seat, p, &o, &mt[t], &err) != TL_OK) {
+		if (tl_study_impact(m, seat, p, &o, &ws[t], &mt[t], &err) != TL_OK) {
 			ok = 0;
 			snprintf(why, sizeof why, "%s%s%s", a->ntorso > 1 ? torso_name(a->torso[t]) : "",
 				 a->ntorso > 1 ? ": " : "", err.text);
@@ -723,6 +723,7 @@ worker_main(const tl_study *s, const sweep_args *a, const sweep_inputs *in, cons
 {
 	tl_model *m = malloc(sizeof *m);
 	tl_seat *seat = malloc(sizeof *seat);
+	tl_impact *ws[2] = { NULL, NULL };  /* one workspace a torso, reused run to run */
 	tl_pulse p;
 
 	signal(SIGINT, SIG_DFL);
@@ -732,7 +733,7 @@ worker_main(const tl_study *s, const sweep_args *a, const sweep_inputs *in, cons
 	for (long i = w; i < npending; i += nw) {
 		char *row = NULL;
 		size_t n, done = 0;
-		run_point(s, a, in, pending[i], m, seat, &p, &row);
+		run_point(s, a, in, pending[i], m, seat, &p, ws, &row);
 		if (row == NULL)
 			_exit(TL_EXIT_SOFTWARE);
 		n = strlen(row);
@@ -746,6 +747,8 @@ worker_main(const tl_study *s, const sweep_args *a, const sweep_inputs *in, cons
 		}
 		free(row);
 	}
+	tl_impact_free(ws[0]);
+	tl_impact_free(ws[1]);
 	_exit(0);
 }
 

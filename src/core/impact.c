@@ -144,14 +144,13 @@ setup_seat(tl_impact *w, tl_error *err)
 }
 
 tl_status
-tl_impact_alloc(const tl_model *m, const tl_seat *s, const tl_impact_opts *opt,
-		tl_impact **out, tl_error *err)
+tl_impact_setup(tl_impact *w, const tl_model *m, const tl_seat *s, const tl_impact_opts *opt,
+		tl_error *err)
 {
-	tl_impact *w;
+	double *mem = w->mem;
+	size_t memcap = w->memcap, ns, nsamp, need;
 	tl_status st;
-	size_t ns, nsamp;
 
-	*out = NULL;
 	if (!(opt->duration > 0.0 && opt->duration <= 10.0))
 		return tl_error_set(err, TL_ERR_RANGE, "duration must be in (0, 10] s");
 	if (!(opt->rate >= 100.0 && opt->rate <= 1e6))
@@ -161,9 +160,13 @@ tl_impact_alloc(const tl_model *m, const tl_seat *s, const tl_impact_opts *opt,
 	if (impact_method_of(opt->method) == NULL)
 		return tl_error_set(err, TL_ERR_RANGE, "no integration method %d", (int)opt->method);
 	nsamp = (size_t)floor(opt->duration * opt->rate + 1e-9) + 1;
-	w = calloc(1, sizeof *w);
-	if (w == NULL)
-		return tl_error_set(err, TL_ERR_NOMEM, "out of memory");
+	/* everything of the last run goes but the memory of the states and
+	 * the samples, kept when the new run fits in it */
+	if (w->method)
+		w->method->done(w);
+	memset(w, 0, sizeof *w);
+	w->mem = mem;
+	w->memcap = memcap;
 	w->opt = *opt;
 	w->method = impact_method_of(opt->method);
 	w->cbeta = 1.0;                    /* no seat: beta = 0 */
@@ -172,31 +175,34 @@ tl_impact_alloc(const tl_model *m, const tl_seat *s, const tl_impact_opts *opt,
 	w->g = opt->gravity ? m->gravity : 0.0;
 	st = tl_occupant_place(m, s->back_angle, s->cushion_angle, &w->occ, err);
 	if (st != TL_OK)
-		goto fail;
+		return st;
 	w->nseg = w->occ.nseg;
 	w->nchain = w->occ.nchain;
 	w->nbody = w->occ.nbody;
 	setup_dofs(w);
 	if (w->have_seat && (st = setup_seat(w, err)) != TL_OK)
-		goto fail;
+		return st;
 	impact_build_channels(w);
 	/* the cap (impact.h), checked before the size is multiplied out */
-	if (nsamp > (size_t)TL_IMPACT_MAX_VALUES / (size_t)w->nch) {
-		st = tl_error_set(err, TL_ERR_RANGE,
-				  "a run of %zu samples x %d channels would need %.1f GB, over "
-				  "the cap of %ld Mi values (%ld MiB): lower the rate or the "
-				  "duration", nsamp, w->nch, 16e-9 * (double)nsamp * w->nch,
-				  TL_IMPACT_MAX_VALUES >> 20, (TL_IMPACT_MAX_VALUES * 16) >> 20);
-		goto fail;
-	}
+	if (nsamp > (size_t)TL_IMPACT_MAX_VALUES / (size_t)w->nch)
+		return tl_error_set(err, TL_ERR_RANGE,
+				    "a run of %zu samples x %d channels would need %.1f GB, over "
+				    "the cap of %ld Mi values (%ld MiB): lower the rate or the "
+				    "duration", nsamp, w->nch, 16e-9 * (double)nsamp * w->nch,
+				    TL_IMPACT_MAX_VALUES >> 20, (TL_IMPACT_MAX_VALUES * 16) >> 20);
 	w->nw = w->have_seat ? w->occ.npoints + (w->occ.head >= 0) : 0;
 	w->nstate = 2 * w->n + NENERGY + w->nw;
 	ns = (size_t)w->nstate;
 	w->ncap = (int)nsamp;
-	w->mem = malloc((4 * ns + nsamp * (size_t)w->nch) * sizeof(double));
-	if (w->mem == NULL) {
-		st = tl_error_set(err, TL_ERR_NOMEM, "out of memory for %zu samples", nsamp);
-		goto fail;
+	need = 4 * ns + nsamp * (size_t)w->nch;
+	if (need > w->memcap) {
+		free(w->mem);
+		w->memcap = 0;
+		w->mem = malloc(need * sizeof(double));
+		if (w->mem == NULL)
+			return tl_error_set(err, TL_ERR_NOMEM, "out of memory for %zu samples",
+					    nsamp);
+		w->memcap = need;
 	}
 	w->ysettled = w->mem;
 	w->ybuf = w->ysettled + ns;
@@ -215,7 +221,7 @@ tl_impact_alloc(const tl_model *m, const tl_seat *s, const tl_impact_opts *opt,
 		w->atol[2 * w->n + NENERGY + i] = opt->tol * ATOL_FRICTION;
 	st = w->method->init(w, err);
 	if (st != TL_OK)
-		goto fail;
+		return st;
 	w->info.ndof = w->n;
 	w->info.nstate = w->nstate;
 	w->info.back_offset = w->occ.back_offset;
@@ -224,7 +230,7 @@ tl_impact_alloc(const tl_model *m, const tl_seat *s, const tl_impact_opts *opt,
 	if (opt->settle && (w->g > 0.0 || w->have_seat)) {
 		st = impact_settle(w, w->ysettled, err);
 		if (st != TL_OK)
-			goto fail;
+			return st;
 	}
 	if (w->ix >= 0) {
 		w->info.settle_dx = w->ysettled[w->ix];
@@ -233,11 +239,27 @@ tl_impact_alloc(const tl_model *m, const tl_seat *s, const tl_impact_opts *opt,
 	}
 	if (w->ib >= 0)
 		w->info.backrest_settle = w->ysettled[w->ib];
+	return TL_OK;
+}
+
+tl_status
+tl_impact_alloc(const tl_model *m, const tl_seat *s, const tl_impact_opts *opt,
+		tl_impact **out, tl_error *err)
+{
+	tl_impact *w;
+	tl_status st;
+
+	*out = NULL;
+	w = calloc(1, sizeof *w);
+	if (w == NULL)
+		return tl_error_set(err, TL_ERR_NOMEM, "out of memory");
+	st = tl_impact_setup(w, m, s, opt, err);
+	if (st != TL_OK) {
+		tl_impact_free(w);
+		return st;
+	}
 	*out = w;
 	return TL_OK;
-fail:
-	tl_impact_free(w);
-	return st;
 }
 
 void

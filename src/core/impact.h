@@ -75,7 +75,8 @@
  *
  * Sequence (GSL habit, steppable so that the application shows progress):
  *     tl_impact_alloc   place the occupant, settle it under gravity (a static
- *                       solve, cached: it does not depend on the pulse)
+ *                       solve, cached: it does not depend on the pulse);
+ *                       tl_impact_setup does it again in the same memory
  *     tl_impact_start   set the pulse, start from the settled state
  *     tl_impact_step    one integrator step; samples up to the new time
  *     tl_impact_finished 1 when the duration is reached
@@ -179,6 +180,17 @@ typedef struct tl_impact tl_impact;
 tl_status tl_impact_alloc(const tl_model *m, const tl_seat *s, const tl_impact_opts *o,
 			  tl_impact **out, tl_error *err);
 void tl_impact_free(tl_impact *w);
+
+/*
+ * Set an existing workspace up again for m, s and o, as tl_impact_alloc
+ * does (place, settle), keeping its memory for the states and the samples
+ * when the new run fits in it - a study runs thousands of impacts, and a
+ * fresh 2 MB sample table is 500 page faults a run.  Nothing of the last
+ * run is kept: the result is the one a new workspace gives, bit for bit.
+ * On an error w can be set up again or freed, not run.
+ */
+tl_status tl_impact_setup(tl_impact *w, const tl_model *m, const tl_seat *s,
+			  const tl_impact_opts *o, tl_error *err);
 
 /* Start a run with sled acceleration accel(ctx, t) from the settled state. */
 tl_status tl_impact_start(tl_impact *w, tl_accel_fn accel, const void *ctx, tl_error *err);

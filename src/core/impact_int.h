@@ -127,6 +127,7 @@ struct tl_impact {
 	double lw[TL_OCC_MAX_POINTS + 1];  /* friction states: implicit decay rate |v_t|/z0 */
 	int nstate;
 	double *mem;
+	size_t memcap;                     /* doubles at mem (tl_impact_setup reuses them) */
 	double *ysettled, *ybuf, *dybuf, *atol;
 	tl_accel_fn accel;
 	const void *actx;

@@ -351,16 +351,17 @@ pulse_accel(const void *p, double t)
 
 tl_status
 tl_study_impact(const tl_model *m, const tl_seat *seat, const tl_pulse *p,
-		const tl_impact_opts *o, tl_impact_metrics *out, tl_error *err)
+		const tl_impact_opts *o, tl_impact **ws, tl_impact_metrics *out, tl_error *err)
 {
-	tl_impact *w = NULL;
-	tl_status st = tl_impact_alloc(m, seat, o, &w, err);
+	tl_impact *own = NULL, **w = ws ? ws : &own;
+	tl_status st = *w ? tl_impact_setup(*w, m, seat, o, err)
+			  : tl_impact_alloc(m, seat, o, w, err);
 
 	if (st == TL_OK)
-		st = tl_impact_run(w, pulse_accel, p, err);
+		st = tl_impact_run(*w, pulse_accel, p, err);
 	if (st == TL_OK)
-		st = tl_metrics_compute(w, out, err);
-	tl_impact_free(w);
+		st = tl_metrics_compute(*w, out, err);
+	tl_impact_free(own);
 	return st;
 }
 

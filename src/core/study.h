@@ -163,11 +163,16 @@ tl_status tl_study_apply(const tl_study *s, long r, tl_seat *seat, tl_model *m, 
 /*
  * One rear impact as `impact --metrics` and `compare --csv` run it:
  * tl_impact_alloc (place, settle), tl_impact_run with the pulse,
- * tl_metrics_compute.  Errors of any step pass up (divergence:
- * TL_ERR_DIVERGED with "integration diverged at t = ...").
+ * tl_metrics_compute.  ws: the caller's workspace, kept from run to run
+ * (*ws NULL: allocated here; set up again with tl_impact_setup when not,
+ * which gives the same figures without the allocation; the caller frees
+ * it with tl_impact_free), or NULL: one for this run alone.  Errors of
+ * any step pass up (divergence: TL_ERR_DIVERGED with "integration diverged
+ * at t = ...").
  */
 tl_status tl_study_impact(const tl_model *m, const tl_seat *seat, const tl_pulse *p,
-			  const tl_impact_opts *o, tl_impact_metrics *out, tl_error *err);
+			  const tl_impact_opts *o, tl_impact **ws, tl_impact_metrics *out,
+			  tl_error *err);
 
 /* ---- estimators ------------------------------------------------------- */
 

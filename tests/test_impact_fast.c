@@ -1,0 +1,222 @@
+/*
+ * test_impact_fast.c - the fast paths of a study's impact run against the
+ * slow ones they replace, over several seats and both torsos (the paper
+ * seat with a few values moved, as a sweep moves them):
+ *   - a workspace set up again (tl_impact_setup, what a sweep's worker does
+ *     from run to run, also across torsos and output rates, so the memory
+ *     shrinks and grows) gives every figure bit for bit as a new workspace
+ *     (tl_impact_alloc);
+ *   - tl_metrics_compute, which filters only the channels it reads, gives
+ *     the figures of the whole filtered table (tl_metrics_filter, then the
+ *     figures' own channels read from it) bit for bit.
+ */
+#include "config.h"
+#include "check.h"
+#include "../src/core/cfc.h"
+#include "../src/core/impact.h"
+#include "../src/core/metrics.h"
+#include "../src/core/pulse.h"
+#include "../src/core/study.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define NSEATS 4
+
+static const char *
+srcpath(const char *rel)
+{
+	static char buf[2][4096];
+	static int k;
+	const char *top = getenv("top_srcdir");
+
+	k ^= 1;
+	snprintf(buf[k], sizeof buf[k], "%s/%s", top ? top : "..", rel);
+	return buf[k];
+}
+
+static double
+pulse_fn(const void *p, double t)
+{
+	return tl_pulse_accel(p, t);
+}
+
+/* The paper seat and NSEATS - 1 variants of it (values a sweep varies). */
+static int
+seats(tl_seat *s)
+{
+	tl_error err;
+
+	if (tl_seat_read(srcpath("data/seats/paper-seat.ini"), &s[0], &err) != TL_OK) {
+		printf("FAIL %s\n", err.text);
+		return -1;
+	}
+	for (int i = 1; i < NSEATS; i++)
+		s[i] = s[0];
+	s[1].hr_backset += 0.02;
+	s[1].mu *= 0.7;
+	s[2].recliner_k *= 0.6;
+	s[2].back_angle += 3.0 * M_PI / 180.0;
+	s[3].frame_k *= 1.5;
+	s[3].hr_backset -= 0.01;
+	for (int i = 1; i < NSEATS; i++)
+		if (tl_seat_validate(&s[i], &err) != TL_OK) {
+			printf("FAIL seat %d: %s\n", i, err.text);
+			return -1;
+		}
+	return 0;
+}
+
+/* 1 when a and b are the same double (NaN equal to NaN). */
+static int
+same(double a, double b)
+{
+	return (isnan(a) && isnan(b)) || memcmp(&a, &b, sizeof a) == 0;
+}
+
+/* every figure of the table, bit for bit */
+static void
+check_same(const char *what, const tl_impact_metrics *a, const tl_impact_metrics *b)
+{
+	for (size_t i = 0; i < tl_metric_ndefs; i++) {
+		double x = tl_metric_defs[i].get(a), y = tl_metric_defs[i].get(b);
+		CHECK(same(x, y), "%s: %s %.17g, expected %.17g", what, tl_metric_defs[i].name, x, y);
+	}
+	CHECK(a->rot_pattern == b->rot_pattern && a->nkm.which == b->nkm.which,
+	      "%s: rotation pattern %d / %d, Nkm case %d / %d", what, (int)a->rot_pattern,
+	      (int)b->rot_pattern, (int)a->nkm.which, (int)b->nkm.which);
+}
+
+/*
+ * A workspace set up again against a new one: the seats in turn, the
+ * torso alternating, the output rate changing (10 kHz, then 20 kHz: more
+ * samples, so the kept memory grows; then back).
+ */
+static void
+test_reuse(const tl_model *m, const tl_seat *s, const tl_pulse *p)
+{
+	static const double rate[] = { 1e4, 2e4, 1e4, 1e4, 2e4, 1e4, 1e4, 1e4 };
+	tl_impact *ws = NULL;
+	tl_error err;
+
+	for (int r = 0; r < 2 * NSEATS; r++) {
+		tl_impact_opts o;
+		tl_impact_metrics fast, slow;
+		char what[64];
+
+		tl_impact_opts_default(&o);
+		o.torso = r % 2 ? TL_TORSO_RIGID : TL_TORSO_FLEXIBLE;
+		o.rate = rate[r];
+		snprintf(what, sizeof what, "run %d (seat %d, %s, %g Hz)", r, r % NSEATS,
+			 r % 2 ? "rigid" : "flexible", o.rate);
+		if (tl_study_impact(m, &s[r % NSEATS], p, &o, &ws, &fast, &err) != TL_OK ||
+		    tl_study_impact(m, &s[r % NSEATS], p, &o, NULL, &slow, &err) != TL_OK) {
+			CHECK(0, "%s: %s", what, err.text);
+			continue;
+		}
+		check_same(what, &fast, &slow);
+	}
+	/* a failed set-up leaves a workspace that sets up again */
+	{
+		tl_impact_opts o;
+		tl_impact_metrics fast, slow;
+		tl_impact_opts_default(&o);
+		o.duration = 20.0;   /* out of range */
+		CHECK(ws != NULL && tl_study_impact(m, &s[0], p, &o, &ws, &fast, &err) == TL_ERR_RANGE,
+		      "a bad duration fails the set-up");
+		tl_impact_opts_default(&o);
+		if (tl_study_impact(m, &s[0], p, &o, &ws, &fast, &err) != TL_OK ||
+		    tl_study_impact(m, &s[0], p, &o, NULL, &slow, &err) != TL_OK)
+			CHECK(0, "after a failed set-up: %s", err.text);
+		else
+			check_same("after a failed set-up", &fast, &slow);
+	}
+	tl_impact_free(ws);
+}
+
+/*
+ * The figures' channels filtered one at a time against the whole table
+ * filtered by tl_metrics_filter: the same values for every channel the
+ * figures read (the figures are functions of those columns only).
+ */
+static void
+test_filter_columns(const tl_model *m, const tl_seat *s, const tl_pulse *p)
+{
+	static const char *const names[] = { "t1_ax", "t1_ax_sled", "t1_az", "head_ax",
+					     "neck_fx", "neck_fz", "neck_my", "f_head_restraint" };
+	tl_impact_opts o;
+	tl_impact *w;
+	tl_error err;
+
+	tl_impact_opts_default(&o);
+	if (tl_impact_alloc(m, &s[1], &o, &w, &err) != TL_OK ||
+	    tl_impact_run(w, pulse_fn, p, &err) != TL_OK) {
+		CHECK(0, "run: %s", err.text);
+		return;
+	}
+	{
+		const int nc = tl_impact_nchannels(w), ns = tl_impact_nsamples(w);
+		double *f = malloc(sizeof(double) * (size_t)nc * (size_t)ns);
+		double *x = malloc(sizeof(double) * (size_t)ns);
+		tl_impact_metrics mt;
+		if (f == NULL || x == NULL || tl_metrics_filter(w, f, &err) != TL_OK ||
+		    tl_metrics_compute(w, &mt, &err) != TL_OK) {
+			CHECK(0, "filter: %s", f && x ? err.text : "out of memory");
+		} else {
+			for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+				int c = tl_impact_find_channel(w, names[i]), bad = 0;
+				const tl_channel *ch = tl_impact_channel(w, c);
+				CHECK(c >= 0 && ch->cfc > 0, "%s is a filtered channel", names[i]);
+				if (c < 0)
+					continue;
+				for (int k = 0; k < ns; k++)
+					x[k] = tl_impact_data(w)[(size_t)k * nc + c];
+				if (tl_cfc_filter(ch->cfc, 1.0 / tl_impact_rate(w), x, x, (size_t)ns,
+						  &err) != TL_OK) {
+					CHECK(0, "%s: %s", names[i], err.text);
+					continue;
+				}
+				for (int k = 0; k < ns; k++)
+					bad += !same(x[k], f[(size_t)k * nc + c]);
+				CHECK(bad == 0, "%s: %d of %d samples differ from the filtered table",
+				      names[i], bad, ns);
+			}
+			/* the peak of the filtered table's column is the figure */
+			{
+				int c = tl_impact_find_channel(w, "t1_ax");
+				double pk = -INFINITY;
+				for (int k = 0; k < ns; k++)
+					pk = fmax(pk, f[(size_t)k * nc + c]);
+				CHECK(same(pk, mt.t1_rise.peak), "T1 peak %.17g, table %.17g",
+				      mt.t1_rise.peak, pk);
+			}
+		}
+		free(f);
+		free(x);
+	}
+	tl_impact_free(w);
+}
+
+int
+main(void)
+{
+	tl_model m;
+	tl_seat s[NSEATS];
+	tl_pulse p;
+	tl_error err;
+
+	tl_pulse_init(&p);
+	if (tl_model_read(srcpath("data/models/seated-torso.ini"), &m, &err) != TL_OK ||
+	    tl_pulse_read(srcpath("data/pulses/euroncap-medium.ini"), &p, &err) != TL_OK) {
+		printf("FAIL %s\n", err.text);
+		return 1;
+	}
+	if (seats(s) != 0)
+		return 1;
+	test_reuse(&m, s, &p);
+	test_filter_columns(&m, s, &p);
+	tl_pulse_done(&p);
+	return check_done("test_impact_fast");
+}
