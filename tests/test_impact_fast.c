@@ -6,6 +6,10 @@
  *     from run to run, also across torsos and output rates, so the memory
  *     shrinks and grows) gives every figure bit for bit as a new workspace
  *     (tl_impact_alloc);
+ *   - a figures-only run (tl_impact_opts.figures_only: only the channels
+ *     the figures read, the samples evaluating the head's contacts alone)
+ *     gives every figure bit for bit as the full run, on the medium and the
+ *     high pulse;
  *   - tl_metrics_compute, which filters only the channels it reads, gives
  *     the figures of the whole filtered table (tl_metrics_filter, then the
  *     figures' own channels read from it) bit for bit.
@@ -137,6 +141,60 @@ test_reuse(const tl_model *m, const tl_seat *s, const tl_pulse *p)
 }
 
 /*
+ * A figures-only run (what tl_study_impact makes) against the full one:
+ * every seat, both torsos, the medium and the high pulse.
+ */
+static void
+test_figures_only(const tl_model *m, const tl_seat *s, const tl_pulse *p, const tl_pulse *high)
+{
+	for (int r = 0; r < 2 * NSEATS + 2; r++) {
+		const tl_pulse *pp = r < 2 * NSEATS ? p : high;
+		const tl_seat *ss = &s[r < 2 * NSEATS ? r % NSEATS : 0];
+		tl_impact_opts o;
+		tl_impact_metrics fast, slow;
+		tl_impact *w = NULL;
+		tl_error err;
+		char what[64];
+
+		tl_impact_opts_default(&o);
+		o.torso = r % 2 ? TL_TORSO_RIGID : TL_TORSO_FLEXIBLE;
+		snprintf(what, sizeof what, "figures only, run %d (%s pulse, %s)", r,
+			 pp == p ? "medium" : "high", r % 2 ? "rigid" : "flexible");
+		if (tl_study_impact(m, ss, pp, &o, NULL, &fast, &err) != TL_OK ||
+		    tl_impact_alloc(m, ss, &o, &w, &err) != TL_OK ||
+		    tl_impact_run(w, pulse_fn, pp, &err) != TL_OK ||
+		    tl_metrics_compute(w, &slow, &err) != TL_OK) {
+			CHECK(0, "%s: %s", what, err.text);
+			tl_impact_free(w);
+			continue;
+		}
+		CHECK(tl_impact_nchannels(w) > 60, "the full run has its %d channels",
+		      tl_impact_nchannels(w));
+		check_same(what, &fast, &slow);   /* energy_closure among them */
+		tl_impact_free(w);
+	}
+	/* a figures-only workspace has the figures' channels and not the others */
+	{
+		tl_impact_opts o;
+		tl_impact *w;
+		tl_error err;
+		tl_impact_opts_default(&o);
+		o.figures_only = 1;
+		if (tl_impact_alloc(m, &s[0], &o, &w, &err) != TL_OK) {
+			CHECK(0, "figures-only set-up: %s", err.text);
+			return;
+		}
+		CHECK(tl_impact_find_channel(w, "neck_my") >= 0 &&
+		      tl_impact_find_channel(w, "f_head_restraint") >= 0 &&
+		      tl_impact_find_channel(w, "f_cushion") < 0 &&
+		      tl_impact_find_channel(w, "rot_head") < 0,
+		      "figures-only channels: %d, neck_my %d, f_cushion %d", tl_impact_nchannels(w),
+		      tl_impact_find_channel(w, "neck_my"), tl_impact_find_channel(w, "f_cushion"));
+		tl_impact_free(w);
+	}
+}
+
+/*
  * The figures' channels filtered one at a time against the whole table
  * filtered by tl_metrics_filter: the same values for every channel the
  * figures read (the figures are functions of those columns only).
@@ -204,19 +262,23 @@ main(void)
 {
 	tl_model m;
 	tl_seat s[NSEATS];
-	tl_pulse p;
+	tl_pulse p, high;
 	tl_error err;
 
 	tl_pulse_init(&p);
+	tl_pulse_init(&high);
 	if (tl_model_read(srcpath("data/models/seated-torso.ini"), &m, &err) != TL_OK ||
-	    tl_pulse_read(srcpath("data/pulses/euroncap-medium.ini"), &p, &err) != TL_OK) {
+	    tl_pulse_read(srcpath("data/pulses/euroncap-medium.ini"), &p, &err) != TL_OK ||
+	    tl_pulse_read(srcpath("data/pulses/euroncap-high.ini"), &high, &err) != TL_OK) {
 		printf("FAIL %s\n", err.text);
 		return 1;
 	}
 	if (seats(s) != 0)
 		return 1;
 	test_reuse(&m, s, &p);
+	test_figures_only(&m, s, &p, &high);
 	test_filter_columns(&m, s, &p);
 	tl_pulse_done(&p);
+	tl_pulse_done(&high);
 	return check_done("test_impact_fast");
 }

@@ -288,13 +288,12 @@ tl_impact_start(tl_impact *w, tl_accel_fn accel, const void *ctx, tl_error *err)
 	st = w->method->reset(w, w->ysettled, err);
 	if (st != TL_OK)
 		return st;
-	st = impact_sample(w, 0.0, w->ysettled, NULL, NULL, row, err);
+	st = impact_output(w, 0.0, w->ysettled, NULL, NULL, 1, row, err);
 	if (st == TL_OK)
 		st = impact_foam_energy(w, 0.0, w->ysettled, &w->eb_U, &w->eb_P, err);
 	if (st != TL_OK)
 		return st;
 	w->eb_t = 0.0;
-	impact_store(w, row, 1);
 	w->nfill = 1;
 	w->started = 1;
 	return TL_OK;
@@ -346,12 +345,11 @@ tl_impact_step(tl_impact *w, tl_error *err)
 		U = ((2 * sh - 3) * sh * sh + 1) * w->ea_U + ((sh - 2) * sh + 1) * sh * h * w->ea_P +
 		    (3 - 2 * sh) * sh * sh * w->eb_U + (sh - 1) * sh * sh * h * w->eb_P;
 		w->method->dense(w, ts, w->ybuf, w->dybuf);
-		st = impact_sample(w, ts, w->ybuf, w->dybuf, &U, row, err);
+		st = impact_output(w, ts, w->ybuf, w->dybuf, &U, 0, row, err);
 		if (st != TL_OK)
 			return tl_error_set(err, TL_ERR_DIVERGED,
 					    "integration diverged at t = %.4g ms: %s", ts * 1e3,
 					    err ? err->text : "bad state");
-		impact_store(w, row, 0);
 		w->nfill++;
 	}
 	w->method->counts(w, &w->info);

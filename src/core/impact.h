@@ -128,6 +128,8 @@ typedef struct tl_impact_opts {
 	int no_seat;         /* 1: no seat at all, a free occupant (tests: free fall) */
 	int fixed_pelvis;    /* 1: pelvis held to the sled (tests: pendulum) */
 	int settle;          /* 1: static settling under gravity first (default 1) */
+	int figures_only;    /* 1: keep only the channels the metrics read (metrics.h) and
+			        skip what only the others need (default 0; a study's runs) */
 } tl_impact_opts;
 
 void tl_impact_opts_default(tl_impact_opts *o);
@@ -199,7 +201,17 @@ int tl_impact_finished(const tl_impact *w);
 double tl_impact_time(const tl_impact *w);
 tl_status tl_impact_run(tl_impact *w, tl_accel_fn accel, const void *ctx, tl_error *err);
 
-/* Output channels: data[sample * nchannels + channel], samples at k / rate. */
+/*
+ * Output channels: data[sample * nchannels + channel], samples at k / rate.
+ * With figures_only, the channels are those tl_metrics_compute reads (the
+ * T1, head and C1-T1 channels, the rotations, the upper-neck loads, the
+ * head-restraint force) and the energy closure error, in the order of the
+ * full table, each with the values the full table has, bit for bit (the
+ * samples then evaluate only the contacts on the head: the neck loads and
+ * the head-restraint force need no other); the seat's zone and cushion
+ * forces, the body rotations, the stick figure and the joint moments are
+ * left out.
+ */
 int tl_impact_nchannels(const tl_impact *w);
 const tl_channel *tl_impact_channel(const tl_impact *w, int c);
 int tl_impact_find_channel(const tl_impact *w, const char *name);

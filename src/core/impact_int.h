@@ -61,6 +61,8 @@ typedef struct kin {
 /* What the kernel reports beside Q and M (set foam_energy to get Ufoam). */
 typedef struct kout {
 	int foam_energy;                   /* in: 1 to compute the foam energy Ufoam */
+	int head_only;                     /* in: 1 for the contacts on the head only (the
+					      others' forces, energies, rates left out) */
 	double T, Vg, Vel;                 /* Vel: joints, hinges, backrest spring */
 	double Ufoam, Pfoam;               /* foam and support energy, J; its rate dU/dt, W */
 	double zoneF[TL_SEAT_MAX_ZONES], cushionF, hrF;
@@ -173,9 +175,8 @@ tl_status impact_settle(tl_impact *w, double *y, tl_error *err);
 
 /* impact_out.c */
 void impact_build_channels(tl_impact *w);
-tl_status impact_sample(tl_impact *w, double t, const double *y, const double *ydot,
-			const double *ufoam, double *row, tl_error *err);
-void impact_store(tl_impact *w, double *row, int first);
+tl_status impact_output(tl_impact *w, double t, const double *y, const double *ydot,
+			const double *ufoam, int first, double *row, tl_error *err);
 tl_status impact_foam_energy(tl_impact *w, double t, const double *y, double *U, double *P,
 			     tl_error *err);
 

@@ -412,6 +412,8 @@ contacts(const tl_impact *w, kin *k, const double *fw, double *dfw, double *Mb, 
 		cpoint c;
 		tl_status st;
 
+		if (out != NULL && out->head_only && p->body != o->head + 1)
+			continue;
 		impact_body_point(k, p->body, p->bx, p->bz, &px, &pz, &vx, &vz);
 		if (p->surface == TL_OCC_BACKREST)
 			st = backrest_point(w, k, p, j, px, pz, vx, vz, fw, dfw, want_U, Mb, out, &c,

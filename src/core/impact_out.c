@@ -31,7 +31,7 @@
  * The fixed channels, in output order: X(ID, name, unit, CFC class,
  * relative, help).  relative = 1: written as the change from the t = 0
  * value (displacements, rotations, the energy error).  A new channel is one
- * row here and its value in impact_sample.
+ * row here and its value in sample().
  */
 #define IMPACT_CHANNELS(X) \
 	X(TIME, "time", "s", 0, 0, \
@@ -139,6 +139,22 @@ _Static_assert(sizeof channel_table / sizeof channel_table[0] == CH_FIXED,
 	       "one row of channel_table for every fixed channel");
 _Static_assert(CH_FIXED + MAXB <= MAXCH, "room for the fixed channels and the rotations");
 
+/*
+ * The fixed channels a figures-only run keeps (tl_impact_opts.figures_only):
+ * those tl_metrics_compute reads (metrics.c) and the energy closure error,
+ * in table order.  A figure whose channel is not here fails (metrics.c
+ * fetch), so a figure added to metrics.c without its channel here cannot
+ * go unnoticed (tests/test_impact_fast compares every figure of both
+ * kinds of run).
+ */
+static const int figure_channels_kept[] = {
+	CH_TIME, CH_T1_AX, CH_T1_AZ, CH_T1_AX_SLED, CH_HEAD_AX, CH_T1_DX, CH_T1_DZ,
+	CH_HEAD_VX, CH_C1T1_DX, CH_C1T1_VX, CH_C1T1_DX_SLED, CH_C1T1_VX_SLED, CH_HEAD_TORSO,
+	CH_HEAD_ROT, CH_TORSO_ROT, CH_BACK_ROT, CH_F_HR, CH_NECK_FX, CH_NECK_FZ, CH_NECK_MY,
+	CH_E_ERR,
+};
+#define NKEPT ((int)(sizeof figure_channels_kept / sizeof figure_channels_kept[0]))
+
 /* the cushion outline drawn in the stick figure, along the cushion from the
  * H-point's foot, m (a drawing only: contact uses the moulded points) */
 #define CUSHION_FRONT 0.50
@@ -168,6 +184,18 @@ impact_build_channels(tl_impact *w)
 	char name[TL_CHANNEL_NAME_MAX], help[96];
 
 	w->nch = 0;
+	if (w->opt.figures_only) {
+		for (int i = 0; i < NKEPT; i++) {
+			int c = figure_channels_kept[i];
+			add_channel(w, channel_table[c].name, channel_table[c].unit,
+				    channel_table[c].cfc, channel_table[c].help);
+		}
+		w->c_first_zone = w->c_first_rot = w->c_first_body = w->c_first_seat =
+			w->c_first_joint = w->nch;
+		w->nbody_pts = w->nseat_pts = 0;
+		w->knee_point = -1;
+		return;
+	}
 	for (int c = 0; c < CH_FIXED; c++)
 		add_channel(w, channel_table[c].name, channel_table[c].unit, channel_table[c].cfc,
 			    channel_table[c].help);
@@ -416,18 +444,23 @@ for (int b = w->nchain - 1; b >= 1; b--) {
 }}
 
 /*
- * The channels of one sample at time t and state y.  The accelerations q''
- * are ydot[n..2n-1] when ydot is given (the derivative of the integrator's
- * continuous extension: the equations' own q'' at step ends, 4th-order
- * accurate in between), else they are solved from M q'' = Q here.  The foam
- * energy is *ufoam when given (interpolated between step ends, see
- * tl_impact_step), else computed from its closed forms here.
+ * The channels of one sample at time t and state y into row (the full
+ * table's layout; with figures_only its fixed channels only).  The
+ * accelerations q'' are ydot[n..2n-1] when ydot is given (the derivative of
+ * the integrator's continuous extension: the equations' own q'' at step
+ * ends, 4th-order accurate in between), else they are solved from M q'' = Q
+ * here.  The foam energy is *ufoam when given (interpolated between step
+ * ends, see tl_impact_step), else computed from its closed forms here.  A
+ * figures-only run with both given evaluates only the contacts on the head
+ * (kout.head_only): with q'' and U given, the head's external forces are
+ * all the upper-neck load and the head-restraint force need, summed in the
+ * same order, so the same values; the seat's other forces are not kept.
  */
-tl_status
-impact_sample(tl_impact *w, double t, const double *y, const double *ydot, const double *ufoam,
-	      double *row, tl_error *err)
+static tl_status
+sample(tl_impact *w, double t, const double *y, const double *ydot, const double *ufoam,
+       double *row, tl_error *err)
 {
-	const int n = w->n, nb = w->nbody;
+	const int n = w->n, nb = w->nbody, full = !w->opt.figures_only;
 	double Q[MAXDOF], M[MAXDOF * MAXDOF], qdd[MAXDOF];
 	double as = w->accel ? w->accel(w->actx, t) : 0.0;
 	acc a;
@@ -437,7 +470,8 @@ impact_sample(tl_impact *w, double t, const double *y, const double *ydot, const
 
 	memset(&out, 0, sizeof out);
 	out.foam_energy = ufoam == NULL;
-	for (int c = 0; c < w->nch; c++)
+	out.head_only = !full && ydot != NULL && ufoam != NULL;
+	for (int c = 0; c < (full ? w->nch : CH_FIXED); c++)
 		row[c] = 0.0;
 	st = impact_kernel(w, y, y + n, y + 2 * n + NENERGY, NULL, as, ydot ? NULL : Q,
 			   ydot ? NULL : M, NULL, &k, &out, err);
@@ -452,9 +486,11 @@ impact_sample(tl_impact *w, double t, const double *y, const double *ydot, const
 	row[CH_SLED_AX] = as;
 	neck_channels(w, &k, &a, as, row);
 	row[CH_PELVIS_ROT] = k.th[0] * RAD2DEG;
-	for (int b = 1; b < nb; b++)
-		row[w->c_first_rot + b - 1] = k.th[b] * RAD2DEG;
-	figure_channels(w, &k, row);
+	if (full) {
+		for (int b = 1; b < nb; b++)
+			row[w->c_first_rot + b - 1] = k.th[b] * RAD2DEG;
+		figure_channels(w, &k, row);
+	}
 	row[CH_PELVIS_DX] = k.hx;
 	row[CH_PELVIS_DZ] = k.hz;
 	if (w->ib >= 0) {
@@ -462,12 +498,13 @@ impact_sample(tl_impact *w, double t, const double *y, const double *ydot, const
 		row[CH_RECLINER_ROT] = w->kb / w->seat.recliner_k * k.phi * RAD2DEG;
 		row[CH_FRAME_ROT] = w->kb / w->seat.frame_k * k.phi * RAD2DEG;
 		row[CH_BACK_M] = out.backM;
-		for (int z = 0; z < w->seat.nzones; z++)
+		for (int z = 0; z < w->seat.nzones && full; z++)
 			row[w->c_first_zone + z] = out.zoneF[z];
 	}
 	row[CH_F_HR] = out.hrF;
 	row[CH_F_CUSHION] = out.cushionF;
-	joint_load_channels(w, &k, &a, row);
+	if (full)
+		joint_load_channels(w, &k, &a, row);
 	row[CH_E_KIN] = out.T;
 	if (ufoam)
 		out.Ufoam = *ufoam;
@@ -481,11 +518,11 @@ impact_sample(tl_impact *w, double t, const double *y, const double *ydot, const
 
 /* Make displacement-like channels relative to their t = 0 values; track the
  * energy account's scale and its largest closure error. */
-void
-impact_store(tl_impact *w, double *row, int first)
+static void
+store(tl_impact *w, double *row, int first)
 {
 	/* the fixed channels marked relative in IMPACT_CHANNELS, then the
-	 * rotations of the bodies (rot_*) */
+	 * rotations of the bodies (rot_*; none in a figures-only run) */
 	for (int c = 0; c < CH_FIXED; c++) {
 		if (!channel_table[c].relative)
 			continue;
@@ -493,7 +530,7 @@ impact_store(tl_impact *w, double *row, int first)
 			w->ref[c] = row[c];
 		row[c] -= w->ref[c];
 	}
-	for (int s = 0; s < w->nbody - 1; s++) {
+	for (int s = 0; s < w->nbody - 1 && !w->opt.figures_only; s++) {
 		int c = w->c_first_rot + s;
 		if (first)
 			w->ref[c] = row[c];
@@ -509,6 +546,33 @@ impact_store(tl_impact *w, double *row, int first)
 	}
 }
 
+/*
+ * One sample into row (w->nch values): its channels (sample), made
+ * relative to the first sample's where they are (store; first = 1 for the
+ * sample at t = 0), the energy account tracked; a figures-only run keeps
+ * figure_channels_kept of the fixed row.
+ */
+tl_status
+impact_output(tl_impact *w, double t, const double *y, const double *ydot, const double *ufoam,
+	      int first, double *row, tl_error *err)
+{
+	double fixed[CH_FIXED];
+	tl_status st;
+
+	if (!w->opt.figures_only) {
+		st = sample(w, t, y, ydot, ufoam, row, err);
+		if (st == TL_OK)
+			store(w, row, first);
+		return st;
+	}
+	st = sample(w, t, y, ydot, ufoam, fixed, err);
+	if (st != TL_OK)
+		return st;
+	store(w, fixed, first);
+	for (int i = 0; i < NKEPT; i++)
+		row[i] = fixed[figure_channels_kept[i]];
+	return TL_OK;
+}
 
 /*
  * The foam and support energy U (closed forms, seat.h) and its rate P =

@@ -83,8 +83,8 @@ tl_metrics_filter(const tl_impact *w, double *out, tl_error *err)
 }
 
 /*
- * Channel name of the run into x (ns values; 0 when the run has no such
- * channel), filtered with its class unless raw - the same arithmetic as
+ * Channel name of the run into x (ns values; TL_ERR_RANGE when the run has
+ * no such channel), filtered with its class unless raw - the same arithmetic as
  * tl_metrics_filter on that column, so the figures do not depend on which
  * path filtered it.  work: nwork doubles for tl_cfc_apply.
  */
@@ -99,9 +99,11 @@ fetch(const tl_impact *w, int raw, const char *name, double *x, double *work, si
 	tl_cfc f;
 	tl_status st;
 
+	if (c < 0)   /* a figures-only run without a channel a figure reads */
+		return tl_error_set(err, TL_ERR_RANGE, "metrics: the run has no channel %s", name);
 	for (int i = 0; i < ns; i++)
-		x[i] = c >= 0 ? d[(size_t)i * nc + c] : 0.0;
-	if (raw || c < 0 || (ch = tl_impact_channel(w, c))->cfc == 0)
+		x[i] = d[(size_t)i * nc + c];
+	if (raw || (ch = tl_impact_channel(w, c))->cfc == 0)
 		return TL_OK;
 	st = tl_cfc_init(&f, ch->cfc, 1.0 / tl_impact_rate(w), err);
 	if (st != TL_OK)

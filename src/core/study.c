@@ -354,8 +354,11 @@ tl_study_impact(const tl_model *m, const tl_seat *seat, const tl_pulse *p,
 		const tl_impact_opts *o, tl_impact **ws, tl_impact_metrics *out, tl_error *err)
 {
 	tl_impact *own = NULL, **w = ws ? ws : &own;
-	tl_status st = *w ? tl_impact_setup(*w, m, seat, o, err)
-			  : tl_impact_alloc(m, seat, o, w, err);
+	tl_impact_opts fo = *o;
+	tl_status st;
+
+	fo.figures_only = 1;   /* the figures are all a study keeps (impact.h) */
+	st = *w ? tl_impact_setup(*w, m, seat, &fo, err) : tl_impact_alloc(m, seat, &fo, w, err);
 
 	if (st == TL_OK)
 		st = tl_impact_run(*w, pulse_accel, p, err);

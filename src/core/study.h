@@ -163,7 +163,8 @@ tl_status tl_study_apply(const tl_study *s, long r, tl_seat *seat, tl_model *m, 
 /*
  * One rear impact as `impact --metrics` and `compare --csv` run it:
  * tl_impact_alloc (place, settle), tl_impact_run with the pulse,
- * tl_metrics_compute.  ws: the caller's workspace, kept from run to run
+ * tl_metrics_compute - the same figures, bit for bit, from a figures-only
+ * run (o with figures_only set, impact.h).  ws: the caller's workspace, kept from run to run
  * (*ws NULL: allocated here; set up again with tl_impact_setup when not,
  * which gives the same figures without the allocation; the caller frees
  * it with tl_impact_free), or NULL: one for this run alone.  Errors of
