@@ -232,7 +232,7 @@ compute(const tl_impact *w, int raw, tl_impact_metrics *m, tl_error *err)
 {
 	const int ns = tl_impact_nsamples(w);
 	const double dt = 1.0 / tl_impact_rate(w);
-	double *a, *b, *work;
+	double *a, *t1, *fx, *my, *work;
 	size_t nwork = 0;
 	tl_extrema e;
 	tl_status st = TL_OK;
@@ -241,28 +241,32 @@ compute(const tl_impact *w, int raw, tl_impact_metrics *m, tl_error *err)
 	m->filtered = !raw;
 	if (ns < 2)
 		return tl_error_set(err, TL_ERR_RANGE, "metrics: the run has no samples yet");
-	/* only the channels the figures read, one column at a time: two
-	 * columns and the filter's workspace, not a filtered copy of the run */
+	/* only the channels the figures read, one column at a time (t1_ax,
+	 * neck_fx and neck_my kept: two figures read each) and the filter's
+	 * workspace, not a filtered copy of the run */
 	if (!raw && (st = check_classes(w, &nwork, err)) != TL_OK)
 		return st;
-	a = malloc((2 * (size_t)ns + nwork) * sizeof(double));
+	a = malloc((4 * (size_t)ns + nwork) * sizeof(double));
 	if (a == NULL)
 		return tl_error_set(err, TL_ERR_NOMEM, "out of memory for the metrics");
-	b = a + ns;
-	work = b + ns;
+	t1 = a + ns;
+	fx = t1 + ns;
+	my = fx + ns;
+	work = my + ns;
 /* a figure of channel name: computed unless the run is raw and name is filtered */
 #define HAVE(name) (st == TL_OK && !(raw && filtered_channel(w, name)))
 #define GET(name, x) fetch(w, raw, name, x, work, nwork, err)
-#define EXT(name)                                                                    \
-	((st = GET(name, a)) == TL_OK ? tl_crit_extrema(a, (size_t)ns, dt, &e, err) : st)
+#define EXT_IN(name, x)                                                              \
+	((st = GET(name, x)) == TL_OK ? tl_crit_extrema(x, (size_t)ns, dt, &e, err) : st)
+#define EXT(name) EXT_IN(name, a)
 	rise_none(&m->t1_rise);
 	rise_none(&m->t1_sled_rise);
 	m->t1_az_max = m->neck_fx_max = m->neck_fx_min = m->neck_fz_max = NAN;
 	m->neck_my_max = m->neck_my_min = NAN;
 	m->nic.max = m->nic.t_max = NAN;
 	m->nkm.max = NAN;
-	if (HAVE("t1_ax") && (st = GET("t1_ax", a)) == TL_OK)
-		st = rise(a, ns, dt, "T1 x-acceleration (T1 frame, CFC 60)", &m->t1_rise, err);
+	if (HAVE("t1_ax") && (st = GET("t1_ax", t1)) == TL_OK)
+		st = rise(t1, ns, dt, "T1 x-acceleration (T1 frame, CFC 60)", &m->t1_rise, err);
 	if (HAVE("t1_ax_sled") && (st = GET("t1_ax_sled", a)) == TL_OK)
 		st = rise(a, ns, dt, "T1 x-acceleration (along sled x, CFC 60)", &m->t1_sled_rise,
 			  err);
@@ -303,31 +307,32 @@ compute(const tl_impact *w, int raw, tl_impact_metrics *m, tl_error *err)
 		m->t1_dx_min = e.min;
 	if (st == TL_OK && (st = EXT("t1_z")) == TL_OK)
 		m->t1_dz_max = e.max;
-	if (HAVE("neck_fx") && (st = EXT("neck_fx")) == TL_OK) {
+	if (HAVE("neck_fx") && (st = EXT_IN("neck_fx", fx)) == TL_OK) {
 		m->neck_fx_max = e.max;
 		m->neck_fx_min = e.min;
 	}
 	if (HAVE("neck_fz") && (st = EXT("neck_fz")) == TL_OK)
 		m->neck_fz_max = e.max;
-	if (HAVE("neck_my") && (st = EXT("neck_my")) == TL_OK) {
+	if (HAVE("neck_my") && (st = EXT_IN("neck_my", my)) == TL_OK) {
 		m->neck_my_max = e.max;
 		m->neck_my_min = e.min;
 	}
 	if (HAVE("f_head_restraint") && (st = GET("f_head_restraint", a)) == TL_OK)
 		st = tl_crit_thrc(a, (size_t)ns, dt, TL_THRC_THRESHOLD, &m->thrc, err);
-	if (HAVE("t1_ax") && HAVE("head_ax") && (st = GET("t1_ax", a)) == TL_OK &&
-	    (st = GET("head_ax", b)) == TL_OK)
-		st = tl_crit_nic(a, b, (size_t)ns, dt, m->thrc.contact ? m->thrc.t_end : -1.0, NULL,
+	/* t1 and, below, fx and my hold their filtered channels from above:
+	 * every figure before these has succeeded (st) */
+	if (HAVE("t1_ax") && HAVE("head_ax") && (st = GET("head_ax", a)) == TL_OK)
+		st = tl_crit_nic(t1, a, (size_t)ns, dt, m->thrc.contact ? m->thrc.t_end : -1.0, NULL,
 				 &m->nic, err);
-	if (HAVE("neck_fx") && HAVE("neck_my") && (st = GET("neck_fx", a)) == TL_OK &&
-	    (st = GET("neck_my", b)) == TL_OK)
-		st = tl_crit_nkm(a, b, (size_t)ns, dt, NULL, NULL, NULL, &m->nkm, err);
+	if (HAVE("neck_fx") && HAVE("neck_my"))
+		st = tl_crit_nkm(fx, my, (size_t)ns, dt, NULL, NULL, NULL, &m->nkm, err);
 	/* the rebound starts at T-HRC: none without it (raw: T-HRC is not computed) */
 	if (st == TL_OK && m->thrc.contact && (st = GET("head_vx", a)) == TL_OK) {
 		st = tl_crit_rebound(a, NULL, (size_t)ns, dt, m->thrc.t_start, &m->rebound, err);
 		m->have_rebound = st == TL_OK;
 	}
 #undef EXT
+#undef EXT_IN
 #undef GET
 #undef HAVE
 	m->energy_error = tl_impact_get_info(w)->energy_error;
