@@ -10,6 +10,8 @@
  *     the figures read, the samples evaluating the head's contacts alone)
  *     gives every figure bit for bit as the full run, on the medium and the
  *     high pulse;
+ *   - the faster settling (30 ms steps, a kept Jacobian) gives the figures
+ *     of the slower one (2 ms steps) to the integrator's tolerance;
  *   - tl_metrics_compute, which filters only the channels it reads, gives
  *     the figures of the whole filtered table (tl_metrics_filter, then the
  *     figures' own channels read from it) bit for bit.
@@ -195,6 +197,99 @@ test_figures_only(const tl_model *m, const tl_seat *s, const tl_pulse *p, const 
 }
 
 /*
+ * The settling of a study's run (steps up to 30 ms, the Newton polish
+ * keeping its Jacobian over a long walk) against the slower one it
+ * replaced (steps up to the run's 2 ms): a different but converged rest
+ * point, so the figures agree to the integrator's tolerance, not bit for
+ * bit.  What the tolerance resolves is measured here: the slow settle's
+ * runs again with the integrator's tolerance halved (1e-5 to 5e-6); over
+ * the runs, each figure's fast-slow difference must stay within twice its
+ * largest change from that halving, plus 1e-3 of its largest size (for a
+ * figure the halving happens not to move).  Some figures are that
+ * sensitive: the rigid torso's neck_fx_min on the second seat moves by 2.7
+ * N of 235 with the settle and by 3.6 N with the halving.  Both settled
+ * states are rest points (residual below 1e-7 m/s^2: the polish stops at
+ * |Q| < 1e-8 N, and q'' = M^-1 Q on a light segment is a few times that).
+ * The Newton polish is the new one in both: it converges to the rest point
+ * of its start within its residual whichever Jacobian it walks with, so the
+ * step limit is what moves the figures.
+ */
+static void
+test_settle(const tl_model *m, const tl_seat *s, const tl_pulse *p)
+{
+	enum { NRUNS = 2 * NSEATS, NF = 64 };
+	static double fast[NRUNS][NF], slow[NRUNS][NF], half[NRUNS][NF];
+	int ok = 1;
+
+	CHECK(tl_metric_ndefs <= NF, "room for the %zu figures", tl_metric_ndefs);
+	for (int r = 0; r < NRUNS && ok; r++) {
+		double (*dst[3])[NF] = { fast, slow, half };
+		for (int k = 0; k < 3 && ok; k++) {
+			tl_impact_opts o;
+			tl_impact_metrics mt;
+			tl_impact *w = NULL;
+			tl_error err;
+			tl_impact_opts_default(&o);
+			o.torso = r % 2 ? TL_TORSO_RIGID : TL_TORSO_FLEXIBLE;
+			o.settle_hmax = k == 0 ? 0.0 : 2e-3;
+			if (k == 2)
+				o.tol *= 0.5;
+			if (tl_study_impact(m, &s[r % NSEATS], p, &o, &w, &mt, &err) != TL_OK) {
+				CHECK(0, "run %d, settle %d: %s", r, k, err.text);
+				tl_impact_free(w);
+				ok = 0;
+				break;
+			}
+			CHECK(tl_impact_get_info(w)->settle_residual < 1e-7,
+			      "run %d, settle %d: residual %g", r, k,
+			      tl_impact_get_info(w)->settle_residual);
+			tl_impact_free(w);
+			for (size_t i = 0; i < tl_metric_ndefs && i < NF; i++)
+				dst[k][r][i] = tl_metric_defs[i].get(&mt);
+		}
+	}
+	for (size_t i = 0; ok && i < tl_metric_ndefs && i < NF; i++) {
+		double scale = 0.0, noise = 0.0, worst = 0.0;
+		int wr = 0;
+		if (strcmp(tl_metric_defs[i].name, "energy_closure") == 0)
+			continue;   /* an error measure: its own size is the noise */
+		for (int r = 0; r < NRUNS; r++) {
+			if (isfinite(slow[r][i]))
+				scale = fmax(scale, fabs(slow[r][i]));
+			if (isfinite(slow[r][i]) && isfinite(half[r][i]))
+				noise = fmax(noise, fabs(slow[r][i] - half[r][i]));
+		}
+		for (int r = 0; r < NRUNS; r++) {
+			double d;
+			if (isnan(fast[r][i]) != isnan(slow[r][i])) {
+				CHECK(0, "%s, run %d: %g with the fast settle, %g with the slow",
+				      tl_metric_defs[i].name, r, fast[r][i], slow[r][i]);
+				continue;
+			}
+			d = isnan(fast[r][i]) ? 0.0 : fabs(fast[r][i] - slow[r][i]);
+			if (d > worst) {
+				worst = d;
+				wr = r;
+			}
+		}
+		CHECK(worst <= 2.0 * noise + 1e-3 * scale,
+		      "%s: fast and slow settle differ by %.3g (run %d), beyond 2 x %.3g (the "
+		      "halved tolerance's change) + 1e-3 x %.6g",
+		      tl_metric_defs[i].name, worst, wr, noise, scale);
+	}
+	/* the option's range */
+	{
+		tl_impact_opts o;
+		tl_impact_metrics mt;
+		tl_error err;
+		tl_impact_opts_default(&o);
+		o.settle_hmax = -1.0;
+		CHECK(tl_study_impact(m, &s[0], p, &o, NULL, &mt, &err) == TL_ERR_RANGE,
+		      "a negative settling step limit is refused");
+	}
+}
+
+/*
  * The figures' channels filtered one at a time against the whole table
  * filtered by tl_metrics_filter: the same values for every channel the
  * figures read (the figures are functions of those columns only).
@@ -277,6 +372,7 @@ main(void)
 		return 1;
 	test_reuse(&m, s, &p);
 	test_figures_only(&m, s, &p, &high);
+	test_settle(&m, s, &p);
 	test_filter_columns(&m, s, &p);
 	tl_pulse_done(&p);
 	tl_pulse_done(&high);

@@ -159,6 +159,8 @@ tl_impact_setup(tl_impact *w, const tl_model *m, const tl_seat *s, const tl_impa
 		return tl_error_set(err, TL_ERR_RANGE, "tolerance must be in (0, 0.01)");
 	if (impact_method_of(opt->method) == NULL)
 		return tl_error_set(err, TL_ERR_RANGE, "no integration method %d", (int)opt->method);
+	if (!(opt->settle_hmax >= 0.0 && opt->settle_hmax <= 0.6))
+		return tl_error_set(err, TL_ERR_RANGE, "settling step limit must be in [0, 0.6] s");
 	nsamp = (size_t)floor(opt->duration * opt->rate + 1e-9) + 1;
 	/* everything of the last run goes but the memory of the states and
 	 * the samples, kept when the new run fits in it */

@@ -128,6 +128,10 @@ typedef struct tl_impact_opts {
 	int no_seat;         /* 1: no seat at all, a free occupant (tests: free fall) */
 	int fixed_pelvis;    /* 1: pelvis held to the sled (tests: pendulum) */
 	int settle;          /* 1: static settling under gravity first (default 1) */
+	double settle_hmax;  /* largest integrator step while settling, s, in [0, 0.6]; 0:
+			        the default, 30 ms (impact_settle.c: there is no pulse to
+			        skip); the run's 2 ms limit gives the slower settle of
+			        before, for comparison (tests/test_impact_fast) */
 	int figures_only;    /* 1: keep only the channels the metrics read (metrics.h) and
 			        skip what only the others need (default 0; a study's runs) */
 } tl_impact_opts;

@@ -19,7 +19,8 @@
 #define SETTLE_FD 1e-7             /* finite-difference step of the Jacobian (m, rad) */
 #define SETTLE_TOL 1e-8            /* converged when max |Q| < this (N, N m) */
 #define SETTLE_MAX_STEP 0.01       /* largest Newton update (m, rad) */
-/* the largest integrator step while settling, s: the run's H_MAX (2 ms)
+/* the largest integrator step while settling, s (tl_impact_opts.settle_hmax
+ * changes it): the run's H_MAX (2 ms)
  * keeps a step from skipping a feature of the pulse, and there is no pulse
  * here, so the error control alone decides (about 40 steps over
  * SETTLE_TIME instead of the 300 that 2 ms imposes; the settled state
@@ -122,7 +123,7 @@ impact_settle(tl_impact *w, double *y, tl_error *err)
 		y[i] = 0.0;
 	w->accel = NULL;
 	w->settling = 1;
-	w->method->set_hmax(w, SETTLE_H_MAX);
+	w->method->set_hmax(w, w->opt.settle_hmax > 0.0 ? w->opt.settle_hmax : SETTLE_H_MAX);
 	st = w->method->reset(w, y, err);
 	while (st == TL_OK && w->method->t(w) < SETTLE_TIME)
 		st = w->method->step(w, SETTLE_TIME, err);
