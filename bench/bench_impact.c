@@ -12,7 +12,8 @@
  *             on a kept workspace: set up, settle, run, metrics; the flexible
  *             torso), and the runs per second on one core that follow from
  *             its median, in wall-clock and in CPU time (bench.h: the machine
- *             may be shared); goal (issue 11): <= 2.5 ms, >= 400 runs/s
+ *             may be shared); goal (issue 11): <= 2.5 ms, >= 400 runs/s;
+ *             and the same when only the pulse changes (the set-up stands)
  * Each for the flexible and the rigid torso where it applies.
  */
 #include "config.h"
@@ -133,9 +134,15 @@ main(void)
 		double med;
 		tl_impact_opts_default(&o);
 		static double c[RUNS];
+		tl_seat sv[2];
+		/* two seats in turn (the backset 1 mm apart), so every run sets up
+		 * and settles as a study's runs do (a set-up for the same seat
+		 * stands: impact.h tl_impact_setup) */
+		sv[0] = sv[1] = s;
+		sv[1].hr_backset += 1e-3;
 		for (int r = 0; r < RUNS; r++) {
 			double t0 = bench_now(), c0 = bench_cpu_now();
-			if (tl_study_impact(&m, &s, &p, &o, &ws, &mt, &err) != TL_OK) {
+			if (tl_study_impact(&m, &sv[r % 2], &p, &o, &ws, &mt, &err) != TL_OK) {
 				fprintf(stderr, "bench_impact: %s\n", err.text);
 				return 1;
 			}
@@ -149,6 +156,20 @@ main(void)
 		med = bench_median(c, RUNS);
 		printf("sweep run (flexible): the same in CPU time    median %8.3f ms = %6.1f "
 		       "runs/s\n", 1e3 * med, 1.0 / med);
+		/* only the pulse changing: placement and settling stand */
+		ws = NULL;
+		for (int r = 0; r < RUNS; r++) {
+			double c0 = bench_cpu_now();
+			if (tl_study_impact(&m, &s, &p, &o, &ws, &mt, &err) != TL_OK) {
+				fprintf(stderr, "bench_impact: %s\n", err.text);
+				return 1;
+			}
+			c[r] = bench_cpu_now() - c0;
+		}
+		tl_impact_free(ws);
+		med = bench_median(c, RUNS);
+		printf("sweep run, only the pulse changing (settled state kept): CPU median "
+		       "%8.3f ms = %6.1f runs/s\n", 1e3 * med, 1.0 / med);
 	}
 	tl_pulse_done(&p);
 	return 0;

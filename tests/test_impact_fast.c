@@ -5,7 +5,8 @@
  *   - a workspace set up again (tl_impact_setup, what a sweep's worker does
  *     from run to run, also across torsos and output rates, so the memory
  *     shrinks and grows) gives every figure bit for bit as a new workspace
- *     (tl_impact_alloc);
+ *     (tl_impact_alloc); so does one whose set-up stands because only the
+ *     pulse changed, and a seat value changing is seen;
  *   - a figures-only run (tl_impact_opts.figures_only: only the channels
  *     the figures read, the samples evaluating the head's contacts alone)
  *     gives every figure bit for bit as the full run, on the medium and the
@@ -101,7 +102,7 @@ check_same(const char *what, const tl_impact_metrics *a, const tl_impact_metrics
  * samples, so the kept memory grows; then back).
  */
 static void
-test_reuse(const tl_model *m, const tl_seat *s, const tl_pulse *p)
+test_reuse(const tl_model *m, const tl_seat *s, const tl_pulse *p, const tl_pulse *high)
 {
 	static const double rate[] = { 1e4, 2e4, 1e4, 1e4, 2e4, 1e4, 1e4, 1e4 };
 	tl_impact *ws = NULL;
@@ -123,6 +124,29 @@ test_reuse(const tl_model *m, const tl_seat *s, const tl_pulse *p)
 			continue;
 		}
 		check_same(what, &fast, &slow);
+	}
+	/* only the pulse changing: the set-up stands (impact.h), the runs are
+	 * those of new workspaces; then a seat value changing is seen */
+	for (int r = 0; r < 4; r++) {
+		const tl_pulse *pp = r == 1 ? high : p;
+		tl_seat moved = s[2];
+		tl_impact_opts o;
+		tl_impact_metrics fast, slow;
+		char what[64];
+
+		if (r == 3)
+			moved.hr_backset += 1e-3;
+		tl_impact_opts_default(&o);
+		snprintf(what, sizeof what, "pulse-only run %d", r);
+		if (tl_study_impact(m, &moved, pp, &o, &ws, &fast, &err) != TL_OK ||
+		    tl_study_impact(m, &moved, pp, &o, NULL, &slow, &err) != TL_OK) {
+			CHECK(0, "%s: %s", what, err.text);
+			continue;
+		}
+		check_same(what, &fast, &slow);
+		CHECK(tl_impact_get_info(ws)->backset == moved.hr_backset,
+		      "%s: the workspace's backset %g, the seat's %g", what,
+		      tl_impact_get_info(ws)->backset, moved.hr_backset);
 	}
 	/* a failed set-up leaves a workspace that sets up again */
 	{
@@ -370,7 +394,7 @@ main(void)
 	}
 	if (seats(s) != 0)
 		return 1;
-	test_reuse(&m, s, &p);
+	test_reuse(&m, s, &p, &high);
 	test_figures_only(&m, s, &p, &high);
 	test_settle(&m, s, &p);
 	test_filter_columns(&m, s, &p);

@@ -161,6 +161,13 @@ tl_impact_setup(tl_impact *w, const tl_model *m, const tl_seat *s, const tl_impa
 		return tl_error_set(err, TL_ERR_RANGE, "no integration method %d", (int)opt->method);
 	if (!(opt->settle_hmax >= 0.0 && opt->settle_hmax <= 0.6))
 		return tl_error_set(err, TL_ERR_RANGE, "settling step limit must be in [0, 0.6] s");
+	/* the model, seat and options of the last set-up, byte for byte: its
+	 * placement and settled state stand, as they do not depend on the
+	 * pulse (a study that varies only the pulse settles once); any other
+	 * byte - padding, -0 for 0 - only costs a set-up */
+	if (w->ready && memcmp(&w->opt, opt, sizeof *opt) == 0 &&
+	    memcmp(&w->seat, s, sizeof *s) == 0 && memcmp(&w->model, m, sizeof *m) == 0)
+		return TL_OK;
 	nsamp = (size_t)floor(opt->duration * opt->rate + 1e-9) + 1;
 	/* everything of the last run goes but the memory of the states and
 	 * the samples, kept when the new run fits in it */
@@ -170,6 +177,7 @@ tl_impact_setup(tl_impact *w, const tl_model *m, const tl_seat *s, const tl_impa
 	w->mem = mem;
 	w->memcap = memcap;
 	w->opt = *opt;
+	w->model = *m;
 	w->method = impact_method_of(opt->method);
 	w->cbeta = 1.0;                    /* no seat: beta = 0 */
 	w->seat = *s;
@@ -241,6 +249,7 @@ tl_impact_setup(tl_impact *w, const tl_model *m, const tl_seat *s, const tl_impa
 	}
 	if (w->ib >= 0)
 		w->info.backrest_settle = w->ysettled[w->ib];
+	w->ready = 1;
 	return TL_OK;
 }
 

@@ -193,7 +193,10 @@ void tl_impact_free(tl_impact *w);
  * when the new run fits in it - a study runs thousands of impacts, and a
  * fresh 2 MB sample table is 500 page faults a run.  Nothing of the last
  * run is kept: the result is the one a new workspace gives, bit for bit.
- * On an error w can be set up again or freed, not run.
+ * When m, s and o are those of the last successful set-up (byte for byte),
+ * the placement and the settled state stand and nothing is redone (they do
+ * not depend on the pulse: a study of pulse values settles once).  On an
+ * error w can be set up again or freed, not run.
  */
 tl_status tl_impact_setup(tl_impact *w, const tl_model *m, const tl_seat *s,
 			  const tl_impact_opts *o, tl_error *err);

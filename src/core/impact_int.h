@@ -100,6 +100,8 @@ double impact_hmax(void);
 
 struct tl_impact {
 	tl_impact_opts opt;
+	tl_model model;                    /* what the workspace was set up for (with seat, opt) */
+	int ready;                         /* 1: set up and settled (tl_impact_setup) */
 	tl_occupant occ;
 	tl_seat seat;
 	double g;
