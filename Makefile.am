@@ -116,6 +116,9 @@ src_libtorsotui_a_SOURCES = \
 	src/tui/figjob.c src/tui/figjob.h \
 	src/tui/ident.c src/tui/ident.h \
 	src/tui/rear.c src/tui/rear.h \
+	src/tui/sweep.c src/tui/sweep.h \
+	src/tui/actions_sweep.c \
+	src/tui/view_sweep.c \
 	src/tui/results.c src/tui/results.h \
 	src/tui/layout.c src/tui/layout.h \
 	src/tui/view.c src/tui/view.h \
@@ -158,7 +161,7 @@ src_torsolab_LDADD = $(TUI_LIBS)
 modelsdir = $(pkgdatadir)/models
 dist_models_DATA = \
 	data/models/seated-torso.ini \
-	data/models/seated-torso-geometry.ini \
+	data/models/seated-torso-estimate.ini \
 	data/models/seated-torso-endstops.ini
 
 seatsdir = $(pkgdatadir)/seats
@@ -202,7 +205,12 @@ dist_lessons_DATA = \
 	lessons/06-kitazaki.txt \
 	lessons/07-pulse-and-seat.txt \
 	lessons/08-flexible-rigid.txt \
-	lessons/09-nic-seat-study.txt
+	lessons/09-nic-seat-study.txt \
+	lessons/10-gravity-stiffness.txt \
+	lessons/11-identifiability.txt \
+	lessons/12-shock-spectra.txt \
+	lessons/13-classical-damping.txt \
+	lessons/14-sobol-sweep.txt
 lessonmodelsdir = $(pkgdatadir)/lessons/models
 dist_lessonmodels_DATA = \
 	lessons/models/head-on-t1.ini \
@@ -335,7 +343,7 @@ EXTRA_DIST += tests/layers.sh
 EXTRA_DIST += tests/parser_cuts.sh tests/lesson_limits.sh tests/messages.sh tests/stdout_full.sh \
 	tests/output_files.sh tests/clang.sh tests/user_text.sh tests/sweep.sh tests/sweep_parallel.sh
 EXTRA_DIST += tests/cli.sh tests/parser_errors.sh tests/independent.sh tests/lesson.sh \
-	tests/independent_modes.py tests/man.sh tests/lib.sh
+	tests/independent_modes.py tests/independent_damping.py tests/man.sh tests/lib.sh
 EXTRA_DIST += tests/pulse.sh tests/impact.sh
 EXTRA_DIST += tests/identify.sh
 
@@ -344,10 +352,10 @@ EXTRA_DIST += tests/identify.sh
 check_PROGRAMS += tests/test_tui
 tests_test_tui_SOURCES = tests/test_tui.c tests/check.h
 tests_test_tui_LDADD = $(TUI_LIBS)
-TESTS += tests/tui_keys.sh tests/tui.sh tests/tui_golden.sh tests/tui_lesson.sh tests/tui_robust.sh tests/tui_save.sh tests/tui_tasks.sh tests/tui_text.sh
+TESTS += tests/tui_keys.sh tests/tui.sh tests/tui_golden.sh tests/tui_lesson.sh tests/tui_robust.sh tests/tui_save.sh tests/tui_tasks.sh tests/tui_text.sh tests/tui_sweep.sh
 AM_TESTS_ENVIRONMENT += TORSOLAB_TMUX='$(TMUX)'; export TORSOLAB_TMUX;
 EXTRA_DIST += tests/tui_keys.sh tests/tui.sh tests/tui_golden.sh tests/tui_lesson.sh tests/tmux.sh \
-	tests/tui_robust.sh tests/tui_save.sh tests/tui_tasks.sh tests/tui_text.sh \
+	tests/tui_robust.sh tests/tui_save.sh tests/tui_tasks.sh tests/tui_text.sh tests/tui_sweep.sh \
 	tests/data/tui-model.ini tests/data/tui-ident.ini tests/golden/start-80x24.txt tests/golden/lesson1-80x24.txt
 ## plots: text plots, scripts, gnuplot output (skipped without gnuplot), figures
 check_PROGRAMS += \
@@ -506,9 +514,10 @@ installcheck-local:
 ## by hand (`make figures` after a change that moves them)
 ## ---------------------------------------------------------------
 FIGURES = doc/figures/modes.png doc/figures/frf.png doc/figures/impact.png \
-	doc/figures/impact-geometry.png doc/figures/application.txt doc/figures/lesson.txt
+	doc/figures/impact-estimate.png doc/figures/application.txt doc/figures/lesson.txt \
+	doc/figures/sweep.txt
 ## the calibration study's figures (doc/impact-comparison.md): from a 10^4-run
-## study, scripts/abc-figures.sh, not remade by `make figures` (11 minutes here)
+## study, scripts/abc-figures.sh, not remade by `make figures` (11 to 19 minutes here)
 STUDY_FIGURES = doc/figures/abc-sobol.png doc/figures/abc-accept.png
 EXTRA_DIST += $(FIGURES) $(STUDY_FIGURES) doc/figures/capture.sh \
 	doc/design.md doc/sources.md doc/impact-comparison.md doc/studies.md \
@@ -522,10 +531,13 @@ figures: src/torsolab
 	TORSOLAB_DATADIR='$(abs_top_srcdir)/data' src/torsolab plot impact --force \
 		-o $(srcdir)/doc/figures/impact.png
 	TORSOLAB_DATADIR='$(abs_top_srcdir)/data' src/torsolab plot impact --force \
-		-m $(abs_top_srcdir)/data/models/seated-torso-geometry.ini \
-		-o $(srcdir)/doc/figures/impact-geometry.png
+		-m $(abs_top_srcdir)/data/models/seated-torso-estimate.ini \
+		-o $(srcdir)/doc/figures/impact-estimate.png
 	TORSOLAB='$(abs_top_builddir)/src/torsolab' TORSOLAB_DATADIR='$(abs_top_srcdir)/data' \
 		$(SHELL) $(srcdir)/doc/figures/capture.sh $(srcdir)/doc/figures/application.txt
 	TORSOLAB='$(abs_top_builddir)/src/torsolab' TORSOLAB_DATADIR='$(abs_top_srcdir)/data' \
 		$(SHELL) $(srcdir)/doc/figures/capture.sh $(srcdir)/doc/figures/lesson.txt lesson 1
+	TORSOLAB='$(abs_top_builddir)/src/torsolab' TORSOLAB_DATADIR='$(abs_top_srcdir)/data' \
+		CAPTURE_KEYS='Down Down Down Down w' CAPTURE_WAIT='points (flexible, rigid) in' \
+		$(SHELL) $(srcdir)/doc/figures/capture.sh $(srcdir)/doc/figures/sweep.txt
 .PHONY: figures

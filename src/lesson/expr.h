@@ -7,7 +7,8 @@
  * a node pool, and evaluated many times against a tl_expr_state: one model
  * with its full linear analysis (analysis.h) and, computed only when an
  * expression asks for them, its frequency responses (frf.h).  The TUI
- * evaluates on every edit; nothing is allocated per evaluation.
+ * evaluates on every edit; nothing is allocated per evaluation, except by
+ * sobol_first/sobol_total, which allocate their design (once per state).
  *
  * Grammar (precedence low to high; ^ is right-associative, -2^2 = -4):
  *     expr    = term { (+|-) term }
@@ -74,6 +75,10 @@
 #define TL_EXPR_FRF_CACHE 8
 /* FRF peaks kept per channel */
 #define TL_EXPR_MAX_PEAKS 16
+/* values a lesson may vary for sobol_first(...) and sobol_total(...) (@vary) */
+#define TL_EXPR_MAX_VARY 8
+/* base rows of a lesson's Saltelli design: n (k + 2) analyses per state */
+#define TL_EXPR_MAX_SOBOL_N 4096
 /* largest frequency grid a lesson may ask for */
 #define TL_EXPR_MAX_GRID 20000
 
@@ -163,6 +168,15 @@ typedef struct tl_expr_pool {
 	tl_expr_memo *memo;
 	/* the seat whose parameters (seat.SECTION.KEY) expressions may name, or NULL */
 	const tl_seat *seat;
+	/*
+	 * The values a lesson varies (@vary PARAM from LOW to HIGH), in order:
+	 * the parameter node (N_PARAM or N_SEATPARAM) and the nodes of LOW and
+	 * HIGH, evaluated where sobol_first(...) is.
+	 */
+	struct tl_expr_vary {
+		int param, low, high;
+	} vary[TL_EXPR_MAX_VARY];
+	int nvary;
 } tl_expr_pool;
 
 void tl_expr_pool_init(tl_expr_pool *p);
@@ -177,6 +191,16 @@ void tl_expr_pool_done(tl_expr_pool *p);
  */
 tl_status tl_expr_parse(tl_expr_pool *pool, const char *text, const tl_model *m,
 			const char *file, int line, int *root, const char **end, tl_error *err);
+
+/*
+ * Add a value the lesson varies for sobol_first(...) and sobol_total(...):
+ * text "PARAM from LOW to HIGH" (PARAM as @set names it, LOW and HIGH
+ * expressions evaluated where the indices are).  *end (if not NULL) points
+ * after it.  Errors "FILE:LINE: ..." (TL_ERR_SYNTAX, TL_ERR_INVALID for
+ * more than TL_EXPR_MAX_VARY values or one varied twice).
+ */
+tl_status tl_expr_add_vary(tl_expr_pool *pool, const char *text, const tl_model *m,
+			   const char *file, int line, const char **end, tl_error *err);
 
 /*
  * Define quantity `name` (a fresh identifier: not a built-in, not a function,
@@ -218,6 +242,19 @@ typedef struct tl_expr_state {
 	double *magbuf;                          /* TL_EXPR_FRF_CACHE * npts */
 	int nfrf;
 	tl_expr_frf frf[TL_EXPR_FRF_CACHE];
+	/*
+	 * The last Sobol indices computed on this state (sobol_first/_total):
+	 * for the expression node root (-1 - q for @let quantity q, however
+	 * often it is named) with n base rows, valid while gen, and
+	 * the start and initial states' generations, are those it was computed
+	 * on; one Saltelli design serves both indices of every varied value.
+	 */
+	struct {
+		int valid, root, n;
+		unsigned long gen, base_gen, origin_gen;
+		const void *pool;
+		double s1[TL_EXPR_MAX_VARY], st[TL_EXPR_MAX_VARY];
+	} sobol;
 	/* the rear impact of this state, run on demand (impact(...)) */
 	int imp_done;
 	tl_status imp_status;
@@ -269,6 +306,32 @@ typedef struct tl_expr_pulse {
 
 /* |A(f)| / delta-V of a sampled pulse (trapezoidal Fourier integral), f in Hz. */
 double tl_expr_pulse_spectrum(const tl_expr_pulse *pu, double f);
+
+/*
+ * The shock response of a one-degree-of-freedom system (natural frequency
+ * f > 0 Hz, damping ratio 0 <= zeta < 1) on a base whose acceleration is
+ * a[i] at t = i dt, i = 0..n-1, linear between samples and 0 after the
+ * last, from rest: z'' + 2 zeta w z' + w^2 z = -a(t), z the mass's
+ * displacement relative to the base, its absolute acceleration
+ * -(2 zeta w z' + w^2 z).
+ */
+typedef struct tl_expr_shock {
+	double primary;    /* largest |absolute acceleration| while the pulse lasts, m/s^2 */
+	double residual;   /* largest |absolute acceleration| after it, m/s^2 */
+	double travel;     /* largest -z over the whole response (the mass behind the base: the
+			      support compressed), m */
+} tl_expr_shock;
+
+/*
+ * Exact for the piecewise-linear base acceleration (the ramp-invariant
+ * recursion of the shock-response-spectrum literature, Smallwood 1981),
+ * sampled at steps of w dt <= 0.005 for the peaks; after the pulse the
+ * free response decays by exp(-zeta w Td) per damped period Td, so its
+ * largest value lies within one period of the end (exact amplitude for
+ * zeta = 0).  Fails (TL_ERR_RANGE) for f or zeta out of range.
+ */
+tl_status tl_expr_shock_response(const double *a, int n, double dt, double f, double zeta,
+				 tl_expr_shock *out, tl_error *err);
 
 /* Samples of a lesson pulse (tl_expr_pulse): enough for its spectrum to 1e-4 below 50 Hz. */
 #define TL_EXPR_PULSE_SAMPLES 4001

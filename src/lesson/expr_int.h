@@ -77,7 +77,8 @@ int expr_point_index(const tl_linear *lin, int ptkind, int seg);
 
 /* The evaluators of tl_expr_functions' rows, by the file that holds them. */
 /* expr_eval.c */
-tl_expr_evaluator expr_fn_start, expr_fn_initial, expr_fn_rigid, expr_fn_flexible, expr_fn_with;
+tl_expr_evaluator expr_fn_start, expr_fn_initial, expr_fn_rigid, expr_fn_flexible, expr_fn_with,
+	expr_fn_sobol_first, expr_fn_sobol_total, expr_fn_nvary;
 /* expr_modal.c */
 tl_expr_evaluator expr_fn_g, expr_fn_ndof, expr_fn_nosc, expr_fn_nunstable, expr_fn_total_mass,
 	expr_fn_f, expr_fn_omega2, expr_fn_fn, expr_fn_zeta, expr_fn_fd,
@@ -96,6 +97,7 @@ tl_expr_evaluator expr_fn_ntargets, expr_fn_target_fmin, expr_fn_npaired,
 	expr_fn_paired_zeta, expr_fn_fit_f, expr_fn_fit_zeta,
 	expr_fn_pulse_dv, expr_fn_pulse_peak, expr_fn_pulse_duration, expr_fn_pulse_rise,
 	expr_fn_pulse_slope, expr_fn_pulse_a, expr_fn_pulse_v, expr_fn_pulse_spectrum,
+	expr_fn_shock_primary, expr_fn_shock_residual, expr_fn_shock_travel,
 	expr_fn_impact, expr_fn_paper,
 	expr_fn_pi, expr_fn_sqrt, expr_fn_abs, expr_fn_exp, expr_fn_log, expr_fn_log10,
 	expr_fn_sin, expr_fn_cos, expr_fn_tan, expr_fn_asin, expr_fn_acos, expr_fn_atan,
