@@ -8,6 +8,12 @@
  *   setup     placement and settling (tl_impact_alloc), once per model/seat edit
  *   compare   what `torsolab compare` computes: both torsos set up, run and
  *             measured (no printing)
+ *   sweep run one run of a study as `torsolab sweep` makes it (tl_study_impact
+ *             on a kept workspace: set up, settle, run, metrics; the flexible
+ *             torso), and the runs per second on one core that follow from
+ *             its median, in wall-clock and in CPU time (bench.h: the machine
+ *             may be shared); goal (issue 11): <= 2.5 ms, >= 400 runs/s;
+ *             and the same when only the pulse changes (the set-up stands)
  * Each for the flexible and the rigid torso where it applies.
  */
 #include "config.h"
@@ -16,6 +22,7 @@
 #include "core/impact.h"
 #include "core/metrics.h"
 #include "core/pulse.h"
+#include "core/study.h"
 
 #include <stdio.h>
 
@@ -121,6 +128,49 @@ main(void)
 	}
 	printf("compare: both torsos set up, run, measured median %8.3f ms\n",
 	       1e3 * bench_median(t, RUNS));
+	{
+		tl_impact_opts o;
+		tl_impact *ws = NULL;      /* kept from run to run, as a sweep's worker does */
+		double med;
+		tl_impact_opts_default(&o);
+		static double c[RUNS];
+		tl_seat sv[2];
+		/* two seats in turn (the backset 1 mm apart), so every run sets up
+		 * and settles as a study's runs do (a set-up for the same seat
+		 * stands: impact.h tl_impact_setup) */
+		sv[0] = sv[1] = s;
+		sv[1].hr_backset += 1e-3;
+		for (int r = 0; r < RUNS; r++) {
+			double t0 = bench_now(), c0 = bench_cpu_now();
+			if (tl_study_impact(&m, &sv[r % 2], &p, &o, &ws, &mt, &err) != TL_OK) {
+				fprintf(stderr, "bench_impact: %s\n", err.text);
+				return 1;
+			}
+			t[r] = bench_now() - t0;
+			c[r] = bench_cpu_now() - c0;
+		}
+		tl_impact_free(ws);
+		med = bench_median(t, RUNS);
+		printf("sweep run (flexible): set up, settle, run, metrics median %8.3f ms = %6.1f "
+		       "runs/s on one core (goal 2.5 ms, 400 runs/s)\n", 1e3 * med, 1.0 / med);
+		med = bench_median(c, RUNS);
+		printf("sweep run (flexible): the same in CPU time    median %8.3f ms = %6.1f "
+		       "runs/s\n", 1e3 * med, 1.0 / med);
+		/* only the pulse changing: placement and settling stand */
+		ws = NULL;
+		for (int r = 0; r < RUNS; r++) {
+			double c0 = bench_cpu_now();
+			if (tl_study_impact(&m, &s, &p, &o, &ws, &mt, &err) != TL_OK) {
+				fprintf(stderr, "bench_impact: %s\n", err.text);
+				return 1;
+			}
+			c[r] = bench_cpu_now() - c0;
+		}
+		tl_impact_free(ws);
+		med = bench_median(c, RUNS);
+		printf("sweep run, only the pulse changing (settled state kept): CPU median "
+		       "%8.3f ms = %6.1f runs/s\n", 1e3 * med, 1.0 / med);
+	}
 	tl_pulse_done(&p);
 	return 0;
 }

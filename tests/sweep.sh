@@ -86,21 +86,28 @@ expect_status 65 "merge of another study's shard"
 expect_stderr_line "header differs" "headers must agree"
 
 # -- interrupted, then resumed ---------------------------------------------
-SOB="--design sobol -n 40 --vary backset --vary friction"
+# 200 runs, stopped once the first rows reach the file: a fixed sleep (it
+# was 0.3 s for 40 runs) let a fast run finish them all before the signal
+SOB="--design sobol -n 200 --vary backset --vary friction"
 run sweep $SOB -j 2 -o full.csv
-expect_status 0 "sobol 40"
+expect_status 0 "sobol 200"
 "$TORSOLAB" sweep $SOB -j 2 -o part.csv 2>part.err &
 pid=$!
-sleep 0.3
-kill -TERM $pid
+i=0
+while [ "$i" -lt 400 ] && kill -0 $pid 2>/dev/null; do
+	[ "$(cat part.csv.tmp.* 2>/dev/null | grep -vc '^#')" -ge 2 ] && break
+	sleep 0.02
+	i=$((i + 1))
+done
+kill -TERM $pid 2>/dev/null
 wait $pid
 st=$?
 checks=$((checks + 1))
 if [ "$st" -eq 130 ]; then
-	grep -q '^# incomplete: [0-9]* of 40 runs' part.csv || fail "an interrupted file says so"
+	grep -q '^# incomplete: [0-9]* of 200 runs' part.csv || fail "an interrupted file says so"
 	grep -q 'stopped by signal 15' part.err || fail "the stop is reported: $(cat part.err)"
 	checks=$((checks + 1))
-	[ "$(grep -vc '^#' part.csv)" -lt 41 ] || fail "interrupted, yet every row is there"
+	[ "$(grep -vc '^#' part.csv)" -lt 201 ] || fail "interrupted, yet every row is there"
 elif [ "$st" -ne 0 ]; then
 	fail "interrupted sweep: status $st, expected 130 (or 0 if it finished first)"
 fi

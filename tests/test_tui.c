@@ -782,7 +782,7 @@ test_sweep_points(const tl_model *m0)
 			m1 = *m0;
 			if (tl_range_set_in(&r, &s1, &m1, NULL, sw.pt[i].value, &err) != TL_OK ||
 			    tl_seat_validate(&s1, &err) != TL_OK ||
-			    tl_study_impact(&m1, &s1, &p, &o, &want, &err) != TL_OK) {
+			    tl_study_impact(&m1, &s1, &p, &o, NULL, &want, &err) != TL_OK) {
 				CHECK(!sw.pt[i].ok, "point %d: the one-shot run fails (%s), the sweep's "
 				      "did not", i, err.text);
 				continue;

@@ -35,6 +35,7 @@ typedef struct opt_ctx {
 	int cons[SWEEP_MAX_CONSTRAINTS];
 	char **rows;                /* every run's row, in run order */
 	long nrows, cap;
+	tl_impact *ws[2];           /* one workspace a torso, reused run to run */
 } opt_ctx;
 
 /* The column of a metric name: the whole column name, or the first torso's NAME. */
@@ -95,7 +96,7 @@ run_fn(void *vc, const double *x, double *f, double *cv, int *ok, tl_error *err)
 		c->rows = nr;
 		c->cap = cap;
 	}
-	sweep_run_point(c->s, c->a, c->in, c->nrows, x, c->m, c->seat, &p, &row);
+	sweep_run_point(c->s, c->a, c->in, c->nrows, x, c->m, c->seat, &p, c->ws, &row);
 	if (row == NULL)
 		return tl_error_set(err, TL_ERR_NOMEM, "out of memory");
 	c->rows[c->nrows++] = row;
@@ -437,6 +438,8 @@ done:
 	free(c.col);
 	free(c.colbuf);
 	free(c.m);
+	tl_impact_free(c.ws[0]);
+	tl_impact_free(c.ws[1]);
 	free(c.seat);
 	free(header);
 	tl_study_done(&s);

@@ -1,0 +1,404 @@
+/*
+ * test_impact_fast.c - the fast paths of a study's impact run against the
+ * slow ones they replace, over several seats and both torsos (the paper
+ * seat with a few values moved, as a sweep moves them):
+ *   - a workspace set up again (tl_impact_setup, what a sweep's worker does
+ *     from run to run, also across torsos and output rates, so the memory
+ *     shrinks and grows) gives every figure bit for bit as a new workspace
+ *     (tl_impact_alloc); so does one whose set-up stands because only the
+ *     pulse changed, and a seat value changing is seen;
+ *   - a figures-only run (tl_impact_opts.figures_only: only the channels
+ *     the figures read, the samples evaluating the head's contacts alone)
+ *     gives every figure bit for bit as the full run, on the medium and the
+ *     high pulse;
+ *   - the faster settling (30 ms steps, a kept Jacobian) gives the figures
+ *     of the slower one (2 ms steps) to the integrator's tolerance;
+ *   - tl_metrics_compute, which filters only the channels it reads, gives
+ *     the figures of the whole filtered table (tl_metrics_filter, then the
+ *     figures' own channels read from it) bit for bit.
+ */
+#include "config.h"
+#include "check.h"
+#include "../src/core/cfc.h"
+#include "../src/core/impact.h"
+#include "../src/core/metrics.h"
+#include "../src/core/pulse.h"
+#include "../src/core/study.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define NSEATS 4
+
+static const char *
+srcpath(const char *rel)
+{
+	static char buf[2][4096];
+	static int k;
+	const char *top = getenv("top_srcdir");
+
+	k ^= 1;
+	snprintf(buf[k], sizeof buf[k], "%s/%s", top ? top : "..", rel);
+	return buf[k];
+}
+
+static double
+pulse_fn(const void *p, double t)
+{
+	return tl_pulse_accel(p, t);
+}
+
+/* The paper seat and NSEATS - 1 variants of it (values a sweep varies). */
+static int
+seats(tl_seat *s)
+{
+	tl_error err;
+
+	if (tl_seat_read(srcpath("data/seats/paper-seat.ini"), &s[0], &err) != TL_OK) {
+		printf("FAIL %s\n", err.text);
+		return -1;
+	}
+	for (int i = 1; i < NSEATS; i++)
+		s[i] = s[0];
+	s[1].hr_backset += 0.02;
+	s[1].mu *= 0.7;
+	s[2].recliner_k *= 0.6;
+	s[2].back_angle += 3.0 * M_PI / 180.0;
+	s[3].frame_k *= 1.5;
+	s[3].hr_backset -= 0.01;
+	for (int i = 1; i < NSEATS; i++)
+		if (tl_seat_validate(&s[i], &err) != TL_OK) {
+			printf("FAIL seat %d: %s\n", i, err.text);
+			return -1;
+		}
+	return 0;
+}
+
+/* 1 when a and b are the same double (NaN equal to NaN). */
+static int
+same(double a, double b)
+{
+	return (isnan(a) && isnan(b)) || memcmp(&a, &b, sizeof a) == 0;
+}
+
+/* every figure of the table, bit for bit */
+static void
+check_same(const char *what, const tl_impact_metrics *a, const tl_impact_metrics *b)
+{
+	for (size_t i = 0; i < tl_metric_ndefs; i++) {
+		double x = tl_metric_defs[i].get(a), y = tl_metric_defs[i].get(b);
+		CHECK(same(x, y), "%s: %s %.17g, expected %.17g", what, tl_metric_defs[i].name, x, y);
+	}
+	CHECK(a->rot_pattern == b->rot_pattern && a->nkm.which == b->nkm.which,
+	      "%s: rotation pattern %d / %d, Nkm case %d / %d", what, (int)a->rot_pattern,
+	      (int)b->rot_pattern, (int)a->nkm.which, (int)b->nkm.which);
+}
+
+/*
+ * A workspace set up again against a new one: the seats in turn, the
+ * torso alternating, the output rate changing (10 kHz, then 20 kHz: more
+ * samples, so the kept memory grows; then back).
+ */
+static void
+test_reuse(const tl_model *m, const tl_seat *s, const tl_pulse *p, const tl_pulse *high)
+{
+	static const double rate[] = { 1e4, 2e4, 1e4, 1e4, 2e4, 1e4, 1e4, 1e4 };
+	tl_impact *ws = NULL;
+	tl_error err;
+
+	for (int r = 0; r < 2 * NSEATS; r++) {
+		tl_impact_opts o;
+		tl_impact_metrics fast, slow;
+		char what[64];
+
+		tl_impact_opts_default(&o);
+		o.torso = r % 2 ? TL_TORSO_RIGID : TL_TORSO_FLEXIBLE;
+		o.rate = rate[r];
+		snprintf(what, sizeof what, "run %d (seat %d, %s, %g Hz)", r, r % NSEATS,
+			 r % 2 ? "rigid" : "flexible", o.rate);
+		if (tl_study_impact(m, &s[r % NSEATS], p, &o, &ws, &fast, &err) != TL_OK ||
+		    tl_study_impact(m, &s[r % NSEATS], p, &o, NULL, &slow, &err) != TL_OK) {
+			CHECK(0, "%s: %s", what, err.text);
+			continue;
+		}
+		check_same(what, &fast, &slow);
+	}
+	/* only the pulse changing: the set-up stands (impact.h), the runs are
+	 * those of new workspaces; then a seat value changing is seen */
+	for (int r = 0; r < 4; r++) {
+		const tl_pulse *pp = r == 1 ? high : p;
+		tl_seat moved = s[2];
+		tl_impact_opts o;
+		tl_impact_metrics fast, slow;
+		char what[64];
+
+		if (r == 3)
+			moved.hr_backset += 1e-3;
+		tl_impact_opts_default(&o);
+		snprintf(what, sizeof what, "pulse-only run %d", r);
+		if (tl_study_impact(m, &moved, pp, &o, &ws, &fast, &err) != TL_OK ||
+		    tl_study_impact(m, &moved, pp, &o, NULL, &slow, &err) != TL_OK) {
+			CHECK(0, "%s: %s", what, err.text);
+			continue;
+		}
+		check_same(what, &fast, &slow);
+		CHECK(tl_impact_get_info(ws)->backset == moved.hr_backset,
+		      "%s: the workspace's backset %g, the seat's %g", what,
+		      tl_impact_get_info(ws)->backset, moved.hr_backset);
+	}
+	/* a failed set-up leaves a workspace that sets up again */
+	{
+		tl_impact_opts o;
+		tl_impact_metrics fast, slow;
+		tl_impact_opts_default(&o);
+		o.duration = 20.0;   /* out of range */
+		CHECK(ws != NULL && tl_study_impact(m, &s[0], p, &o, &ws, &fast, &err) == TL_ERR_RANGE,
+		      "a bad duration fails the set-up");
+		tl_impact_opts_default(&o);
+		if (tl_study_impact(m, &s[0], p, &o, &ws, &fast, &err) != TL_OK ||
+		    tl_study_impact(m, &s[0], p, &o, NULL, &slow, &err) != TL_OK)
+			CHECK(0, "after a failed set-up: %s", err.text);
+		else
+			check_same("after a failed set-up", &fast, &slow);
+	}
+	tl_impact_free(ws);
+}
+
+/*
+ * A figures-only run (what tl_study_impact makes) against the full one:
+ * every seat, both torsos, the medium and the high pulse.
+ */
+static void
+test_figures_only(const tl_model *m, const tl_seat *s, const tl_pulse *p, const tl_pulse *high)
+{
+	for (int r = 0; r < 2 * NSEATS + 2; r++) {
+		const tl_pulse *pp = r < 2 * NSEATS ? p : high;
+		const tl_seat *ss = &s[r < 2 * NSEATS ? r % NSEATS : 0];
+		tl_impact_opts o;
+		tl_impact_metrics fast, slow;
+		tl_impact *w = NULL;
+		tl_error err;
+		char what[64];
+
+		tl_impact_opts_default(&o);
+		o.torso = r % 2 ? TL_TORSO_RIGID : TL_TORSO_FLEXIBLE;
+		snprintf(what, sizeof what, "figures only, run %d (%s pulse, %s)", r,
+			 pp == p ? "medium" : "high", r % 2 ? "rigid" : "flexible");
+		if (tl_study_impact(m, ss, pp, &o, NULL, &fast, &err) != TL_OK ||
+		    tl_impact_alloc(m, ss, &o, &w, &err) != TL_OK ||
+		    tl_impact_run(w, pulse_fn, pp, &err) != TL_OK ||
+		    tl_metrics_compute(w, &slow, &err) != TL_OK) {
+			CHECK(0, "%s: %s", what, err.text);
+			tl_impact_free(w);
+			continue;
+		}
+		CHECK(tl_impact_nchannels(w) > 60, "the full run has its %d channels",
+		      tl_impact_nchannels(w));
+		check_same(what, &fast, &slow);   /* energy_closure among them */
+		tl_impact_free(w);
+	}
+	/* a figures-only workspace has the figures' channels and not the others */
+	{
+		tl_impact_opts o;
+		tl_impact *w;
+		tl_error err;
+		tl_impact_opts_default(&o);
+		o.figures_only = 1;
+		if (tl_impact_alloc(m, &s[0], &o, &w, &err) != TL_OK) {
+			CHECK(0, "figures-only set-up: %s", err.text);
+			return;
+		}
+		CHECK(tl_impact_find_channel(w, "neck_my") >= 0 &&
+		      tl_impact_find_channel(w, "f_head_restraint") >= 0 &&
+		      tl_impact_find_channel(w, "f_cushion") < 0 &&
+		      tl_impact_find_channel(w, "rot_head") < 0,
+		      "figures-only channels: %d, neck_my %d, f_cushion %d", tl_impact_nchannels(w),
+		      tl_impact_find_channel(w, "neck_my"), tl_impact_find_channel(w, "f_cushion"));
+		tl_impact_free(w);
+	}
+}
+
+/*
+ * The settling of a study's run (steps up to 30 ms, the Newton polish
+ * keeping its Jacobian over a long walk) against the slower one it
+ * replaced (steps up to the run's 2 ms): a different but converged rest
+ * point, so the figures agree to the integrator's tolerance, not bit for
+ * bit.  What the tolerance resolves is measured here: the slow settle's
+ * runs again with the integrator's tolerance halved (1e-5 to 5e-6); over
+ * the runs, each figure's fast-slow difference must stay within twice its
+ * largest change from that halving, plus 1e-3 of its largest size (for a
+ * figure the halving happens not to move).  Some figures are that
+ * sensitive: the rigid torso's neck_fx_min on the second seat moves by 2.7
+ * N of 235 with the settle and by 3.6 N with the halving.  Both settled
+ * states are rest points (residual below 1e-7 m/s^2: the polish stops at
+ * |Q| < 1e-8 N, and q'' = M^-1 Q on a light segment is a few times that).
+ * The Newton polish is the new one in both: it converges to the rest point
+ * of its start within its residual whichever Jacobian it walks with, so the
+ * step limit is what moves the figures.
+ */
+static void
+test_settle(const tl_model *m, const tl_seat *s, const tl_pulse *p)
+{
+	enum { NRUNS = 2 * NSEATS, NF = 64 };
+	static double fast[NRUNS][NF], slow[NRUNS][NF], half[NRUNS][NF];
+	int ok = 1;
+
+	CHECK(tl_metric_ndefs <= NF, "room for the %zu figures", tl_metric_ndefs);
+	for (int r = 0; r < NRUNS && ok; r++) {
+		double (*dst[3])[NF] = { fast, slow, half };
+		for (int k = 0; k < 3 && ok; k++) {
+			tl_impact_opts o;
+			tl_impact_metrics mt;
+			tl_impact *w = NULL;
+			tl_error err;
+			tl_impact_opts_default(&o);
+			o.torso = r % 2 ? TL_TORSO_RIGID : TL_TORSO_FLEXIBLE;
+			o.settle_hmax = k == 0 ? 0.0 : 2e-3;
+			if (k == 2)
+				o.tol *= 0.5;
+			if (tl_study_impact(m, &s[r % NSEATS], p, &o, &w, &mt, &err) != TL_OK) {
+				CHECK(0, "run %d, settle %d: %s", r, k, err.text);
+				tl_impact_free(w);
+				ok = 0;
+				break;
+			}
+			CHECK(tl_impact_get_info(w)->settle_residual < 1e-7,
+			      "run %d, settle %d: residual %g", r, k,
+			      tl_impact_get_info(w)->settle_residual);
+			tl_impact_free(w);
+			for (size_t i = 0; i < tl_metric_ndefs && i < NF; i++)
+				dst[k][r][i] = tl_metric_defs[i].get(&mt);
+		}
+	}
+	for (size_t i = 0; ok && i < tl_metric_ndefs && i < NF; i++) {
+		double scale = 0.0, noise = 0.0, worst = 0.0;
+		int wr = 0;
+		if (strcmp(tl_metric_defs[i].name, "energy_closure") == 0)
+			continue;   /* an error measure: its own size is the noise */
+		for (int r = 0; r < NRUNS; r++) {
+			if (isfinite(slow[r][i]))
+				scale = fmax(scale, fabs(slow[r][i]));
+			if (isfinite(slow[r][i]) && isfinite(half[r][i]))
+				noise = fmax(noise, fabs(slow[r][i] - half[r][i]));
+		}
+		for (int r = 0; r < NRUNS; r++) {
+			double d;
+			if (isnan(fast[r][i]) != isnan(slow[r][i])) {
+				CHECK(0, "%s, run %d: %g with the fast settle, %g with the slow",
+				      tl_metric_defs[i].name, r, fast[r][i], slow[r][i]);
+				continue;
+			}
+			d = isnan(fast[r][i]) ? 0.0 : fabs(fast[r][i] - slow[r][i]);
+			if (d > worst) {
+				worst = d;
+				wr = r;
+			}
+		}
+		CHECK(worst <= 2.0 * noise + 1e-3 * scale,
+		      "%s: fast and slow settle differ by %.3g (run %d), beyond 2 x %.3g (the "
+		      "halved tolerance's change) + 1e-3 x %.6g",
+		      tl_metric_defs[i].name, worst, wr, noise, scale);
+	}
+	/* the option's range */
+	{
+		tl_impact_opts o;
+		tl_impact_metrics mt;
+		tl_error err;
+		tl_impact_opts_default(&o);
+		o.settle_hmax = -1.0;
+		CHECK(tl_study_impact(m, &s[0], p, &o, NULL, &mt, &err) == TL_ERR_RANGE,
+		      "a negative settling step limit is refused");
+	}
+}
+
+/*
+ * The figures' channels filtered one at a time against the whole table
+ * filtered by tl_metrics_filter: the same values for every channel the
+ * figures read (the figures are functions of those columns only).
+ */
+static void
+test_filter_columns(const tl_model *m, const tl_seat *s, const tl_pulse *p)
+{
+	static const char *const names[] = { "t1_ax", "t1_ax_sled", "t1_az", "head_ax",
+					     "neck_fx", "neck_fz", "neck_my", "f_head_restraint" };
+	tl_impact_opts o;
+	tl_impact *w;
+	tl_error err;
+
+	tl_impact_opts_default(&o);
+	if (tl_impact_alloc(m, &s[1], &o, &w, &err) != TL_OK ||
+	    tl_impact_run(w, pulse_fn, p, &err) != TL_OK) {
+		CHECK(0, "run: %s", err.text);
+		return;
+	}
+	{
+		const int nc = tl_impact_nchannels(w), ns = tl_impact_nsamples(w);
+		double *f = malloc(sizeof(double) * (size_t)nc * (size_t)ns);
+		double *x = malloc(sizeof(double) * (size_t)ns);
+		tl_impact_metrics mt;
+		if (f == NULL || x == NULL || tl_metrics_filter(w, f, &err) != TL_OK ||
+		    tl_metrics_compute(w, &mt, &err) != TL_OK) {
+			CHECK(0, "filter: %s", f && x ? err.text : "out of memory");
+		} else {
+			for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+				int c = tl_impact_find_channel(w, names[i]), bad = 0;
+				const tl_channel *ch = tl_impact_channel(w, c);
+				CHECK(c >= 0 && ch->cfc > 0, "%s is a filtered channel", names[i]);
+				if (c < 0)
+					continue;
+				for (int k = 0; k < ns; k++)
+					x[k] = tl_impact_data(w)[(size_t)k * nc + c];
+				if (tl_cfc_filter(ch->cfc, 1.0 / tl_impact_rate(w), x, x, (size_t)ns,
+						  &err) != TL_OK) {
+					CHECK(0, "%s: %s", names[i], err.text);
+					continue;
+				}
+				for (int k = 0; k < ns; k++)
+					bad += !same(x[k], f[(size_t)k * nc + c]);
+				CHECK(bad == 0, "%s: %d of %d samples differ from the filtered table",
+				      names[i], bad, ns);
+			}
+			/* the peak of the filtered table's column is the figure */
+			{
+				int c = tl_impact_find_channel(w, "t1_ax");
+				double pk = -INFINITY;
+				for (int k = 0; k < ns; k++)
+					pk = fmax(pk, f[(size_t)k * nc + c]);
+				CHECK(same(pk, mt.t1_rise.peak), "T1 peak %.17g, table %.17g",
+				      mt.t1_rise.peak, pk);
+			}
+		}
+		free(f);
+		free(x);
+	}
+	tl_impact_free(w);
+}
+
+int
+main(void)
+{
+	tl_model m;
+	tl_seat s[NSEATS];
+	tl_pulse p, high;
+	tl_error err;
+
+	tl_pulse_init(&p);
+	tl_pulse_init(&high);
+	if (tl_model_read(srcpath("data/models/seated-torso.ini"), &m, &err) != TL_OK ||
+	    tl_pulse_read(srcpath("data/pulses/euroncap-medium.ini"), &p, &err) != TL_OK ||
+	    tl_pulse_read(srcpath("data/pulses/euroncap-high.ini"), &high, &err) != TL_OK) {
+		printf("FAIL %s\n", err.text);
+		return 1;
+	}
+	if (seats(s) != 0)
+		return 1;
+	test_reuse(&m, s, &p, &high);
+	test_figures_only(&m, s, &p, &high);
+	test_settle(&m, s, &p);
+	test_filter_columns(&m, s, &p);
+	tl_pulse_done(&p);
+	tl_pulse_done(&high);
+	return check_done("test_impact_fast");
+}
