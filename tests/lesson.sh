@@ -43,6 +43,54 @@ run lesson 99
 expect_status 66 "lesson 99"
 expect_stderr_line "no lesson '99'" "lesson 99 message"
 
+# --- learning objectives (@objective): shown, listed, required of the course ---
+run lesson 1
+expect_stdout "Learning objectives:" "lesson 1 states its objectives"
+expect_stdout "- compute the spring stiffness that puts the mode at a measured frequency" \
+	"an objective is a list item at the top of the text"
+checks=$((checks + 1))
+sed -n '/^Learning objectives:/,/^$/p' "$TMPD/out" | grep -q '^One joint' &&
+	fail "the objectives are not before the lesson's text"
+run lesson
+expect_stdout "      - compute a joint's critical stiffness from det K = 0" \
+	"the list shows each lesson's objectives under its title"
+# every shipped lesson states two to five
+for f in "$top_srcdir"/lessons/*.txt; do
+	checks=$((checks + 1))
+	n=$(grep -c '^@objective ' "$f")
+	[ "$n" -ge 2 ] && [ "$n" -le 5 ] || fail "$f states $n objectives, not 2 to 5"
+done
+# a lesson of the course without them fails --check; the same file
+# outside the lessons directory (a draft) passes
+mkdir -p "$TMPD/noobj/lessons"
+ln -s "$top_srcdir/lessons/models" "$TMPD/noobj/lessons/models"
+ln -s "$top_srcdir/data/models" "$TMPD/noobj/models"
+ln -s "$top_srcdir/data/targets" "$TMPD/noobj/targets"
+grep -v '^@objective ' "$top_srcdir/lessons/01-pendulum.txt" >"$TMPD/noobj/lessons/01-pendulum.txt"
+TORSOLAB_DATADIR="$TMPD/noobj"
+run lesson --check
+expect_status 1 "lesson --check on a course lesson without @objective"
+expect_stderr_line "$TMPD/noobj/lessons/01-pendulum.txt:1: a lesson of the course states its learning objectives" \
+	"the missing objectives are named with the file"
+expect_stdout "FAIL $TMPD/noobj/lessons/01-pendulum.txt: 3 tasks" "the lesson is marked FAIL"
+run lesson --check 1
+expect_status 1 "lesson --check 1 without @objective"
+TORSOLAB_DATADIR="$TMPD/data"
+mkdir -p "$TMPD/draft"
+ln -s "$top_srcdir/lessons/models" "$TMPD/draft/models"
+cp "$TMPD/noobj/lessons/01-pendulum.txt" "$TMPD/draft/pendulum.txt"
+run lesson --check "$TMPD/draft/pendulum.txt"
+expect_status 0 "lesson --check on a draft outside the lessons directory without @objective"
+# an objective is plain text in the header
+printf '@lesson O\n@objective compute {f(1)}\n@model models/head-on-t1.ini\n' >"$TMPD/obj-bad.txt"
+run lesson --check "$TMPD/obj-bad.txt"
+expect_status 1 "lesson --check on an @objective with a fill-in"
+expect_stderr_line "obj-bad.txt:2: @objective is plain text, without fill-ins" "a fill-in in @objective"
+printf '@lesson O\n@model models/head-on-t1.ini\n@let x = 1\n@objective late\n' >"$TMPD/draft/obj-bad.txt"
+run lesson "$TMPD/draft/obj-bad.txt"
+expect_status 65 "@objective after the header"
+expect_stderr_line "obj-bad.txt:4: @objective belongs to the lesson's header" "@objective after the header"
+
 # --- printing fills every number from the model ---
 run lesson 1
 expect_stdout "f = 1.3622 Hz from the formula; the eigensolver: f(1) = 1.3622 Hz" \

@@ -7,6 +7,7 @@
  *                                        application on that lesson, or on its
  *                                        lessons menu (tui_main_lesson)
  *   torsolab lesson [--print]            the lessons, numbered, with titles
+ *                                        and learning objectives
  *   torsolab lesson N|NAME [--print]     the lesson's text and tasks, filled
  *   torsolab lesson N|NAME --solutions   the same, each task followed by its
  *                                        reference solution and what it shows
@@ -26,6 +27,7 @@
 #include "../tui/tui.h"
 
 #include <getopt.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -71,6 +73,8 @@ open_lesson(const char *spec, tl_lesson **l, tl_lesson_run **run, tl_model *m)
 	return TL_EXIT_OK;
 }
 
+static void print_indented(const char *text, const char *indent);
+
 static int
 list_lessons(void)
 {
@@ -87,6 +91,17 @@ list_lessons(void)
 			       list[i].title[0] ? list[i].title : "(no @lesson line)");
 		else
 			printf("      %-28s %s\n", list[i].name, list[i].title);
+		for (const char *o = list[i].objectives; *o;) {
+			const char *e = strchr(o, '\n');
+			int len = e ? (int)(e - o) : (int)strlen(o);
+			char *w, item[TL_OBJECTIVE_MAX + 4];
+			snprintf(item, sizeof item, "- %.*s", len, o);
+			w = tl_lesson_wrap(item, LESSON_WIDTH - 6);
+			if (w)
+				print_indented(w, "      ");
+			free(w);
+			o += len + (e != NULL);
+		}
 	}
 	printf("\n'torsolab lesson N' shows lesson N; 'torsolab lesson --check' checks them all.\n");
 	return TL_EXIT_OK;
@@ -266,6 +281,30 @@ open_in_application(const char *spec)
 	return TL_EXIT_OK;
 }
 
+/*
+ * A lesson of the course (one in the lessons directory) must say what it
+ * teaches: a draft elsewhere may leave @objective out, a shipped one may not.
+ */
+static int
+in_lessons_dir(const char *path)
+{
+	char dir[TL_PATH_MAX], a[PATH_MAX], b[PATH_MAX], *slash;
+	char copy[TL_PATH_MAX];
+	tl_error err;
+
+	if (tl_lesson_dir(dir, sizeof dir, &err) != TL_OK || realpath(dir, a) == NULL)
+		return 0;
+	snprintf(copy, sizeof copy, "%s", path);
+	slash = strrchr(copy, '/');
+	if (slash == NULL)
+		snprintf(copy, sizeof copy, ".");
+	else if (slash == copy)
+		copy[1] = '\0';
+	else
+		*slash = '\0';
+	return realpath(copy, b) != NULL && strcmp(a, b) == 0;
+}
+
 static int
 check_one(const char *path, int *nproblems)
 {
@@ -284,13 +323,18 @@ check_one(const char *path, int *nproblems)
 		tl_lesson_free(l);
 		return 0;
 	}
+	int no_objectives = tl_lesson_nobjectives(l) == 0 && in_lessons_dir(path);
+	if (no_objectives)
+		/* at its first line, where the header's @objective lines belong */
+		cli_error("%s:1: a lesson of the course states its learning objectives "
+			  "(@objective lines in its header, torsolab-lessons(7))", path);
 	for (int i = 0; i < rep.nproblems; i++)
 		cli_error("%s", rep.problem[i].text);
 	if (rep.truncated)
 		cli_error("%s: more problems not shown", path);
-	*nproblems += rep.nproblems + rep.truncated;
-	printf("%s %s: %d task%s\n", rep.nproblems ? "FAIL" : "ok  ", path, rep.ntasks,
-	       rep.ntasks == 1 ? "" : "s");
+	*nproblems += rep.nproblems + rep.truncated + no_objectives;
+	printf("%s %s: %d task%s\n", rep.nproblems || no_objectives ? "FAIL" : "ok  ", path,
+	       rep.ntasks, rep.ntasks == 1 ? "" : "s");
 	tl_lesson_free(l);
 	return rep.ntasks;
 }

@@ -62,6 +62,9 @@
 
 #define TL_LESSON_MAX_TASKS 32
 #define TL_LESSON_MAX_PROBLEMS 64
+/* @objective: at most this many per lesson, each at most TL_OBJECTIVE_MAX - 1 bytes */
+#define TL_LESSON_MAX_OBJECTIVES 8
+#define TL_OBJECTIVE_MAX 160
 /* Largest lesson file (bytes) */
 #define TL_LESSON_MAX_BYTES (1u << 20)
 
@@ -93,6 +96,9 @@ const char *tl_lesson_title(const tl_lesson *l);
 const char *tl_lesson_path(const tl_lesson *l);
 const char *tl_lesson_model_path(const tl_lesson *l);  /* the model file it uses */
 int tl_lesson_ntasks(const tl_lesson *l);
+/* The learning objectives (@objective), 0-based; NULL past the last. */
+int tl_lesson_nobjectives(const tl_lesson *l);
+const char *tl_lesson_objective(const tl_lesson *l, int i);
 int tl_lesson_task_nhints(const tl_lesson *l, int task);
 
 /* "T11.stiffness, T11.damping" (as written), or "" when anything may change. */
@@ -321,6 +327,8 @@ typedef struct tl_lesson_entry {
 	int number;                        /* leading digits of the file name, -1 if none */
 	char name[TL_NAME_MAX];            /* file name without .txt ("01-pendulum") */
 	char title[TL_TITLE_MAX];          /* its @lesson line ("" if unreadable) */
+	/* its @objective lines, each ending in '\n' ("" when none), read as the title is */
+	char objectives[TL_LESSON_MAX_OBJECTIVES * TL_OBJECTIVE_MAX];
 	char path[TL_PATH_MAX];
 } tl_lesson_entry;
 

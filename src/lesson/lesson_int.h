@@ -142,6 +142,8 @@ struct tl_lesson {
 	char path[TL_PATH_MAX];
 	char dir[TL_PATH_MAX];
 	char title[TL_TITLE_MAX];
+	int nobjectives;        /* @objective lines, in the order written */
+	char objective[TL_LESSON_MAX_OBJECTIVES][TL_OBJECTIVE_MAX];
 	char model_path[TL_PATH_MAX];
 	int model_line;
 	tl_model model_file;

@@ -1,8 +1,8 @@
 /*
  * lesson_list.c - the lessons directory (lesson.h): the list the menu and
- * `torsolab lesson` show (NN-name.txt files in name order, titles read from
- * their @lesson lines without parsing the rest), and a lesson found by its
- * number, its name or a path.
+ * `torsolab lesson` show (NN-name.txt files in name order, titles and
+ * learning objectives read from their @lesson and @objective lines without
+ * parsing the rest), and a lesson found by its number, its name or a path.
  */
 #include "config.h"
 #include "lesson.h"
@@ -28,23 +28,45 @@ cmp_entries(const void *a, const void *b)
 	return strcmp(((const tl_lesson_entry *)a)->name, ((const tl_lesson_entry *)b)->name);
 }
 
-/* The @lesson title of a file, without parsing the rest. */
+/*
+ * The @lesson title and the @objective lines of a file, without parsing the
+ * rest: the header ends at the first @task at the latest.
+ */
 static void
-quick_title(const char *path, char *title, size_t size)
+quick_header(const char *path, tl_lesson_entry *e)
 {
 	FILE *fp = fopen(path, "r");
-	char line[TL_TITLE_MAX + 16];
+	char line[TL_TITLE_MAX + TL_OBJECTIVE_MAX + 16];
+	size_t used = 0;
 
-	title[0] = '\0';
+	e->title[0] = '\0';
+	e->objectives[0] = '\0';
 	if (fp == NULL)
 		return;
 	while (fgets(line, sizeof line, fp)) {
-		if (strncmp(line, "@lesson", 7) == 0 && isspace((unsigned char)line[7])) {
-			snprintf(title, size, "%s", tl_str_trim(line + 8));
-			char *nl = strchr(title, '\n');
-			if (nl)
-				*nl = '\0';
+		char *nl = strchr(line, '\n');
+		if (nl)
+			*nl = '\0';
+		if (strncmp(line, "@task", 5) == 0)
 			break;
+		if (strncmp(line, "@lesson", 7) == 0 && isspace((unsigned char)line[7]) &&
+		    e->title[0] == '\0') {
+			snprintf(e->title, sizeof e->title, "%s", tl_str_trim(line + 8));
+		} else if (strncmp(line, "@objective", 10) == 0 &&
+			   isspace((unsigned char)line[10])) {
+			const char *o = tl_str_trim(line + 11);
+			size_t n = strlen(o);
+			if (n > 0 && used + n + 2 <= sizeof e->objectives) {
+				memcpy(e->objectives + used, o, n);
+				used += n;
+				e->objectives[used++] = '\n';
+				e->objectives[used] = '\0';
+			}
+		}
+		if (nl == NULL) {	/* a line longer than the buffer: skip its rest */
+			int ch;
+			while ((ch = fgetc(fp)) != EOF && ch != '\n')
+				;
 		}
 	}
 	fclose(fp);
@@ -75,7 +97,7 @@ tl_lesson_list(const char *dir, tl_lesson_entry *out, int max, tl_error *err)
 		memcpy(e->name, de->d_name, len - 4);
 		e->name[len - 4] = '\0';
 		e->number = isdigit((unsigned char)e->name[0]) ? atoi(e->name) : -1;
-		quick_title(e->path, e->title, sizeof e->title);
+		quick_header(e->path, e);
 		n++;
 	}
 	closedir(d);

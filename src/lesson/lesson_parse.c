@@ -180,11 +180,11 @@ load_pulse(lparser *p, const char *name)
 	return TL_OK;
 }
 
-/* A header directive (@summary, @model, @targets, @pulse, @seat, @excitation, @frequencies). */
+/* A header directive (@summary, @objective, @model, @targets, @pulse, @seat, @excitation, @frequencies). */
 static int
 is_header_directive(const char *word)
 {
-	static const char *const header[] = { "summary", "model", "targets", "excitation",
+	static const char *const header[] = { "summary", "objective", "model", "targets", "excitation",
 					      "frequencies", "pulse", "seat" };
 
 	for (size_t i = 0; i < sizeof header / sizeof header[0]; i++)
@@ -204,6 +204,23 @@ header_directive(lparser *p, const char *word, const char *rest)
 					  word);
 	if (strcmp(word, "summary") == 0)
 		return TL_OK;	/* one line about the lesson, for its reader: not shown */
+	if (strcmp(word, "objective") == 0) {
+		/* plain text: the header may come before @model, so no fill-ins */
+		if (*rest == '\0')
+			return lesson_parse_error(p, TL_ERR_SYNTAX, "@objective needs its text");
+		if (strchr(rest, '{') || strchr(rest, '}'))
+			return lesson_parse_error(p, TL_ERR_SYNTAX,
+						  "@objective is plain text, without fill-ins");
+		if (l->nobjectives == TL_LESSON_MAX_OBJECTIVES)
+			return lesson_parse_error(p, TL_ERR_RANGE, "more than %d @objective lines",
+						  TL_LESSON_MAX_OBJECTIVES);
+		if (strlen(rest) >= TL_OBJECTIVE_MAX)
+			return lesson_parse_error(p, TL_ERR_RANGE,
+						  "@objective is longer than %d bytes",
+						  TL_OBJECTIVE_MAX - 1);
+		snprintf(l->objective[l->nobjectives++], TL_OBJECTIVE_MAX, "%s", rest);
+		return TL_OK;
+	}
 	if (strcmp(word, "model") == 0)
 		return load_model(p, rest);
 	if (strcmp(word, "targets") == 0)
@@ -423,7 +440,7 @@ directive(lparser *p, char *line)
 		return task_directive(p, t, word, rest);
 	}
 	return lesson_parse_error(p, TL_ERR_SYNTAX,
-		    "unknown directive @%s (see torsolab-lessons(7): lesson, summary, model, "
+		    "unknown directive @%s (see torsolab-lessons(7): lesson, summary, objective, model, "
 		    "targets, pulse, seat, excitation, frequencies, let, vary, claim, set, lock, unlock, gravity, "
 		    "solve, identify, task, goal, change, predict, hint, done, solution)",
 		    word);
@@ -679,6 +696,13 @@ const char *tl_lesson_title(const tl_lesson *l) { return l->title; }
 const char *tl_lesson_path(const tl_lesson *l) { return l->path; }
 const char *tl_lesson_model_path(const tl_lesson *l) { return l->model_path; }
 int tl_lesson_ntasks(const tl_lesson *l) { return l->ntasks; }
+int tl_lesson_nobjectives(const tl_lesson *l) { return l->nobjectives; }
+
+const char *
+tl_lesson_objective(const tl_lesson *l, int i)
+{
+	return i >= 0 && i < l->nobjectives ? l->objective[i] : NULL;
+}
 
 int
 tl_lesson_task_nhints(const tl_lesson *l, int task)

@@ -321,6 +321,17 @@ tl_lesson_render(tl_lesson_run *run, tl_lesson_part part, int t, int width, char
 
 	*out = NULL;
 	if (part == TL_PART_INTRO) {
+		/* what the student will be able to do, first, as a list (@objective) */
+		if (l->nobjectives > 0) {
+			tl_strbuf_addstr(&b, "Learning objectives:\n");
+			for (int i = 0; i < l->nobjectives; i++) {
+				tl_strbuf_addstr(&b, "- ");
+				tl_strbuf_addstr(&b, l->objective[i]);
+				tl_strbuf_addstr(&b, "\n");
+			}
+			if (l->intro.nblocks > 0)
+				tl_strbuf_addstr(&b, "\n");
+		}
 		fill_text(run, &l->intro, run->cur, 0, &b, &st, err);
 	} else {
 		if (t < 0 || t >= l->ntasks)

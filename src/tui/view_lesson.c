@@ -1,6 +1,7 @@
 /*
  * view_lesson.c - the lessons menu (number and title of every lesson the
- * lessons directory holds, tl_lesson_list) and, with a lesson open, its
+ * lessons directory holds, tl_lesson_list, and the selected one's learning
+ * objectives where there is room) and, with a lesson open, its
  * two panels (course.h): the task panel (task number, its state - open,
  * met, rule broken - the goals as the last check found them, the change
  * rule, the hint a wrong try brought) and the text panel (the lesson's
@@ -53,6 +54,29 @@ tui_view_lessons(tui_app *app)
 		x += tui_putf(r, 2 + y, x, a, "%s", e->title[0] ? e->title : e->name);
 		if (open)
 			tui_put(r, 2 + y, x + 1, tui_attr(TUI_R_GOOD), "(open)");
+	}
+	/* the selected lesson's learning objectives under the list, the items that fit */
+	if (c->menu_sel >= 0 && c->menu_sel < c->nentries && c->entry[c->menu_sel].objectives[0]) {
+		const char *o = c->entry[c->menu_sel].objectives;
+		int row = 2 + y + 1, end = r->h - nfoot - 1, wo = r->w - 6;
+		if (row + 1 < end && wo > 10) {
+			tui_put(r, row++, 1, head, "Learning objectives:");
+			while (*o) {
+				char item[TL_OBJECTIVE_MAX];
+				const char *e = strchr(o, '\n');
+				size_t n = e ? (size_t)(e - o) : strlen(o);
+				if (n >= sizeof item)
+					n = sizeof item - 1;
+				memcpy(item, o, n);
+				item[n] = '\0';
+				int lines = tui_wrap(item, wo, NULL, 0, 0, 0);
+				if (row + lines > end)
+					break;
+				tui_put(r, row, 2, A_NORMAL, "-");
+				row += tui_wrap(item, wo, r, row, 4, A_NORMAL);
+				o += n + (e != NULL);
+			}
+		}
 	}
 	tui_wrap(footer, r->w - 2, r, r->h - nfoot, 1, dim);
 }
