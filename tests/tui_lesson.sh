@@ -158,7 +158,11 @@ keys L
 expect_screen "Lessons in $DATA/lessons" "L opens the lessons menu"
 expect_screen "1  One joint, one mode" "the menu lists lesson 1"
 expect_screen "9  Injury criteria" "the menu lists lesson 9"
+expect_screen "Learning objectives:" "the menu shows the selected lesson's objectives"
+expect_screen "- compute the spring stiffness that puts the mode at a measured frequency" \
+	"lesson 1's objectives under the list"
 keys Enter
+expect_screen "- explain why gravity softens an upright body" "the lesson's text opens with its objectives"
 expect_screen "lesson 01-pendulum" "Enter opens lesson 1"
 expect_screen "f(1) is $F1_3" "with its model's numbers"
 keys L

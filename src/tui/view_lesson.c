@@ -158,8 +158,18 @@ tui_view_lesson_task(tui_app *app)
 		y += tui_wrap(line, w, &top, y, 1, tui_attr(feedback_role(line)));
 	}
 	if (res->prediction[0] && y < top.h) {
+		/*
+		 * A prediction too long for the rows left (the rule and the tries
+		 * keep theirs) gives way: an open question is named in one line,
+		 * or not at all; the text panel shows it whole under the task's
+		 * text.
+		 */
+		int after = (change[0] != 0) + (res->tries > 0 && res->state != TL_TASK_MET);
 		snprintf(line, sizeof line, "%s%s", res->prediction, res->predicted ? "" : "  (p)");
-		y += tui_wrap(line, w, &top, y, 1, tui_attr(tui_course_prediction_role(res)));
+		if (y + tui_wrap(line, w, NULL, 0, 0, 0) + after > top.h)
+			snprintf(line, sizeof line, "%s", res->predicted ? "" : "predict first (p): see the text");
+		if (line[0] && y + 1 + after <= top.h)
+			y += tui_wrap(line, w, &top, y, 1, tui_attr(tui_course_prediction_role(res)));
 	}
 	if (change[0] && y < top.h) {
 		snprintf(line, sizeof line, "change only: %s", change);
