@@ -167,7 +167,7 @@ tui_view_lesson_task(tui_app *app)
 		int after = (change[0] != 0) + (res->tries > 0 && res->state != TL_TASK_MET);
 		snprintf(line, sizeof line, "%s%s", res->prediction, res->predicted ? "" : "  (p)");
 		if (y + tui_wrap(line, w, NULL, 0, 0, 0) + after > top.h)
-			snprintf(line, sizeof line, "%s", res->predicted ? "" : "predict first (p): see the text");
+			snprintf(line, sizeof line, "%s", res->predicted ? "" : "(p) predict first: see text");
 		if (line[0] && y + 1 + after <= top.h)
 			y += tui_wrap(line, w, &top, y, 1, tui_attr(tui_course_prediction_role(res)));
 	}
