@@ -725,6 +725,112 @@ test_seat(void)
 	}
 }
 
+/*
+ * @budget: edits count from the task's start; the goals reached past the
+ * budget do not count; back at the start the count starts again; a
+ * solution longer than the budget is a --check problem.
+ */
+static void
+test_budget(void)
+{
+	static const char text[] = HEAD
+		"@task Tune\n"
+		"Put the head at 1.3 Hz.\n"
+		"@goal f(1) = 1.3 within 0.01\n"
+		"@change T1.stiffness\n"
+		"@budget 2\n"
+		"@solution\n"
+		"@solve T1.stiffness so that f(1) = 1.3\n";
+	tl_error err;
+	tl_lesson *l = parse(text, &err);
+	tl_lesson_run *run;
+	tl_task_result res;
+	tl_model m, m0;
+	double k0, kgoal;
+
+	CHECK(l != NULL, "budget lesson: %s", l ? "" : err.text);
+	if (l == NULL)
+		return;
+	tl_lesson_run_alloc(l, &run, &err);
+	tl_lesson_start_model(l, &m);
+	tl_lesson_begin_task(run, 0, &m, TL_GRAVITY_MODEL, &err);
+	tl_lesson_update(run, &m, TL_GRAVITY_MODEL);
+	m0 = m;
+	k0 = m.seg[0].k;
+	/* the stiffness the goal wants, from the reference solution */
+	tl_lesson_apply_solution(run, 0, &m, TL_GRAVITY_MODEL, &err);
+	kgoal = m.seg[0].k;
+	m = m0;
+	tl_lesson_check(run, &res);
+	CHECK(res.budget == 2 && res.edits == 0, "budget 2, no edit yet (%d %d)", res.budget,
+	      res.edits);
+	CHECK(strstr(res.feedback, "edits: 0 of 2") != NULL, "feedback '%s'", res.feedback);
+	/* three edits, the third on the goal: past the budget, not met */
+	m.seg[0].k = 1.1 * k0;
+	tl_lesson_update(run, &m, TL_GRAVITY_MODEL);
+	tl_lesson_update(run, &m, TL_GRAVITY_MODEL);   /* no change: not an edit */
+	m.seg[0].k = 0.9 * k0;
+	tl_lesson_update(run, &m, TL_GRAVITY_MODEL);
+	m.seg[0].k = kgoal;
+	tl_lesson_update(run, &m, TL_GRAVITY_MODEL);
+	tl_lesson_check(run, &res);
+	CHECK(res.edits == 3 && res.state == TL_TASK_OPEN && res.over_budget,
+	      "three edits: open, over budget (%d, state %d)", res.edits, (int)res.state);
+	CHECK(strstr(res.feedback, "after 3 edits: the budget is 2") != NULL, "feedback '%s'",
+	      res.feedback);
+	/* back at the start (undo) the count starts again; one edit meets it */
+	tl_lesson_update(run, &m0, TL_GRAVITY_MODEL);
+	tl_lesson_check(run, &res);
+	CHECK(res.edits == 0, "back at the start: %d edits", res.edits);
+	m = m0;
+	m.seg[0].k = kgoal;
+	tl_lesson_update(run, &m, TL_GRAVITY_MODEL);
+	tl_lesson_check(run, &res);
+	CHECK(res.edits == 1 && res.state == TL_TASK_MET && !res.over_budget,
+	      "one edit within the budget: met (%d, state %d)", res.edits, (int)res.state);
+	/* a new task start resets it too */
+	tl_lesson_begin_task(run, 0, &m0, TL_GRAVITY_MODEL, &err);
+	tl_lesson_check(run, &res);
+	CHECK(res.edits == 0, "begin_task resets the edits");
+	tl_lesson_run_free(run);
+	tl_lesson_free(l);
+	/* the reference solution must fit the budget */
+	{
+		static const char two[] = HEAD
+			"@task Tune\nPut the head at 1.3 Hz.\n@goal f(1) = 1.3 within 0.01\n"
+			"@change T1.stiffness\n@budget 1\n@solution\n@set T1.stiffness = 10\n"
+			"@solve T1.stiffness so that f(1) = 1.3\n";
+		tl_lesson_report rep;
+		l = parse(two, &err);
+		CHECK(l != NULL, "two-line solution lesson: %s", l ? "" : err.text);
+		if (l != NULL) {
+			tl_lesson_verify(l, &rep, &err);
+			CHECK(rep.nproblems >= 1 && strstr(rep.problem[0].text, "the solution takes 2 "
+							   "edits, over the task's @budget of 1"),
+			      "a solution over the budget is a problem (%d: %s)", rep.nproblems,
+			      rep.nproblems ? rep.problem[0].text : "");
+			tl_lesson_free(l);
+		}
+	}
+	/* parse errors */
+	{
+		static const char *bad[] = { "0", "100", "two", "3 edits", "" };
+		for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+			char buf[512];
+			snprintf(buf, sizeof buf,
+				 HEAD "@task T\nx\n@goal f(1) > 0\n@budget %s\n", bad[i]);
+			l = parse(buf, &err);
+			CHECK(l == NULL && strstr(err.text, "test.txt:6: @budget N") != NULL,
+			      "@budget '%s' refused: %s", bad[i], l ? "accepted" : err.text);
+			tl_lesson_free(l);
+		}
+		l = parse(HEAD "@task T\nx\n@goal f(1) > 0\n@budget 2\n@budget 3\n", &err);
+		CHECK(l == NULL && strstr(err.text, "a second @budget") != NULL, "two budgets: %s",
+		      l ? "accepted" : err.text);
+		tl_lesson_free(l);
+	}
+}
+
 int
 main(void)
 {
@@ -735,6 +841,7 @@ main(void)
 		return 77;
 	}
 	snprintf(lessons_dir, sizeof lessons_dir, "%s/lessons", top);
+	test_budget();
 	test_expressions();
 	test_fill_ins();
 	test_wrap();

@@ -216,6 +216,8 @@ typedef struct tl_task_result {
 	double changed_from, changed_to;   /* its starting and present value, SI */
 	char feedback[TL_ERROR_MAX];       /* one line per condition ("f(2) = 3.21, goal = 3.5 ± 0.05") */
 	int tries;                         /* wrong tries so far (tl_lesson_attempt) */
+	int edits, budget;                 /* edits since the task's start; its @budget (0: none) */
+	int over_budget;                   /* the goals hold, but past the budget: state OPEN */
 	int hint;                          /* hint to show (0-based), -1 none */
 	/*
 	 * The task's @predict ("" without one): "predict first: QUESTION"

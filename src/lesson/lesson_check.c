@@ -199,6 +199,10 @@ tl_lesson_verify(const tl_lesson *l, tl_lesson_report *rep, tl_error *err)
 					*q = ';';
 			problem(rep, t, "%s: the goal does not hold after the solution (%s)", head, fb);
 		}
+		/* a student doing the solution makes one edit per line of it */
+		if (tk->budget > 0 && tk->sol.n > tk->budget)
+			problem(rep, t, "%s:%d: the solution takes %d edits, over the task's @budget of %d",
+				l->path, tk->budget_line, tk->sol.n, tk->budget);
 		verify_text(run, t, rep, 1);
 		verify_claims(run, t, &tk->done_claims, 1, "after the solution", rep);
 		verify_prediction(run, t, rep);

@@ -136,6 +136,7 @@ typedef struct ltask {
 	claims body_claims;     /* @claim in the task's text: hold when it begins */
 	claims done_claims;     /* @claim in its @done text: hold after the solution */
 	predict pred;
+	int budget, budget_line;   /* @budget: edits the task allows (0: no budget) */
 } ltask;
 
 struct tl_lesson {
@@ -171,9 +172,11 @@ struct tl_lesson {
 struct tl_lesson_run {
 	const tl_lesson *l;
 	tl_expr_state *cur, *base, *scratch, *alt, *origin;
+	tl_expr_state *prev;    /* the state before the last update: what an edit changed */
 	tl_seat seat;           /* the working seat (edits and the application change it) */
 	int task;
 	int tries[TL_LESSON_MAX_TASKS];
+	int edits[TL_LESSON_MAX_TASKS];         /* edits since the task's start (@budget) */
 	int predicted[TL_LESSON_MAX_TASKS];     /* the student committed to a prediction */
 	int pchoice[TL_LESSON_MAX_TASKS];       /* CHOICE: the one given */
 	double pvalue[TL_LESSON_MAX_TASKS];     /* NUMBER: the number given */

@@ -138,7 +138,8 @@ tl_lesson_run_alloc(const tl_lesson *l, tl_lesson_run **out, tl_error *err)
 	    (st = tl_expr_state_alloc(&l->grid, l->exc, &r->base, err)) != TL_OK ||
 	    (st = tl_expr_state_alloc(&l->grid, l->exc, &r->scratch, err)) != TL_OK ||
 	    (st = tl_expr_state_alloc(&l->grid, l->exc, &r->alt, err)) != TL_OK ||
-	    (st = tl_expr_state_alloc(&l->grid, l->exc, &r->origin, err)) != TL_OK) {
+	    (st = tl_expr_state_alloc(&l->grid, l->exc, &r->origin, err)) != TL_OK ||
+	    (st = tl_expr_state_alloc(&l->grid, l->exc, &r->prev, err)) != TL_OK) {
 		tl_lesson_run_free(r);
 		return st;
 	}
@@ -163,6 +164,7 @@ tl_lesson_run_free(tl_lesson_run *run)
 	tl_expr_state_free(run->scratch);
 	tl_expr_state_free(run->alt);
 	tl_expr_state_free(run->origin);
+	tl_expr_state_free(run->prev);
 	free(run);
 }
 
@@ -190,10 +192,32 @@ lesson_set_state(tl_lesson_run *run, tl_expr_state *st, const tl_model *m, tl_gr
 	return tl_expr_state_set(st, m, g);
 }
 
+static int forbidden_change(const tl_lesson *l, const ltask *t, const tl_expr_state *base,
+			    const tl_expr_state *cur, tl_task_result *res);
+
+/*
+ * The live state; an update that changes a value counts as an edit of the
+ * current task (@budget), one back at the task's start resets the count
+ * (undoing to the start is starting again).
+ */
 tl_status
 tl_lesson_update(tl_lesson_run *run, const tl_model *m, tl_gravity_mode g)
 {
-	return lesson_set_state(run, run->cur, m, g);
+	static const ltask nothing = { .has_change = 1 };   /* a rule that allows no change */
+	tl_task_result res;
+	tl_status st;
+
+	tl_expr_state_copy(run->prev, run->cur);
+	st = lesson_set_state(run, run->cur, m, g);
+	if (run->task >= 0) {
+		memset(&res, 0, sizeof res);
+		if (!forbidden_change(run->l, &nothing, run->base, run->cur, &res))
+			run->edits[run->task] = 0;
+		else if ((memset(&res, 0, sizeof res),
+			  forbidden_change(run->l, &nothing, run->prev, run->cur, &res)))
+			run->edits[run->task]++;
+	}
+	return st;
 }
 
 const tl_seat *
@@ -231,6 +255,7 @@ tl_lesson_begin_task(tl_lesson_run *run, int t, tl_model *m, tl_gravity_mode g, 
 	lesson_set_state(run, run->base, m, g);
 	tl_expr_state_copy(run->cur, run->base);
 	run->tries[t] = 0;
+	run->edits[t] = 0;
 	run->predicted[t] = 0;
 	return TL_OK;
 }
@@ -545,6 +570,24 @@ lesson_check_task(tl_lesson_run *run, int ti, tl_task_result *res)
 		res->state = TL_TASK_UNDEFINED;
 	else
 		res->state = res->nheld == res->nconds ? TL_TASK_MET : TL_TASK_OPEN;
+	res->edits = run->edits[ti];
+	res->budget = t->budget;
+	if (t->budget > 0) {
+		/* a goal reached by trial and error past the budget is not met */
+		char line[160];
+		if (run->edits[ti] > t->budget && res->state == TL_TASK_MET) {
+			res->state = TL_TASK_OPEN;
+			res->over_budget = 1;
+			snprintf(line, sizeof line,
+				 "the goals hold, but after %d edits: the budget is %d; undo to the "
+				 "task's start and work it out first\n", run->edits[ti], t->budget);
+		} else {
+			snprintf(line, sizeof line, "edits: %d of %d%s\n", run->edits[ti], t->budget,
+				 run->edits[ti] > t->budget ? " (over: undo to the start to try again)"
+							    : "");
+		}
+		tl_strbuf_addstr(&fb, line);
+	}
 	{
 		/* the lines without the last one's newline (on a failure, those made before it) */
 		size_t n = fb.len;

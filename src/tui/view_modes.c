@@ -98,7 +98,9 @@ tui_view_modes(tui_app *app)
 		x = 0;
 		x += tui_put(r, y, x, ra, sel ? tui_sym(app, TUI_SYM_MARK) : " ");
 		if (md && row->number > 0) {
-			x += tui_putf(r, y, x, ra, "%2d %7.3f %5.3f", row->number, md->fn, md->zeta);
+			/* an undamped mode's zeta is round-off of either sign: shown as 0.000, not -0.000 */
+			double zeta_shown = fabs(md->zeta) < 5e-4 ? 0.0 : md->zeta;
+			x += tui_putf(r, y, x, ra, "%2d %7.3f %5.3f", row->number, md->fn, zeta_shown);
 		} else if (md && md->kind == TL_ROOT_UNSTABLE) {
 			/* a divergence: no frequency or damping ratio to show */
 			x += tui_putf(r, y, x, ra, "%2s %-13s", "!", "buckles");
