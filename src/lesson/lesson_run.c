@@ -440,6 +440,11 @@ lesson_eval_cond(tl_expr_ctx *c, const cond *cd, char *line, size_t size)
 		hi = b + tol;
 	}
 	holds = verdict(cd->op, a, b, lo, hi);
+	/* a zero has no sign on screen ("zeta(1) is 0", not "-0") */
+	if (a == 0)
+		a = 0.0;
+	if (b == 0)
+		b = 0.0;
 	/* enough digits that the printed numbers give the same verdict */
 	/* a short goal value (0.999999) is printed in full */
 	for (int p = 4; p <= 6; p++) {
