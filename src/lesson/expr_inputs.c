@@ -205,11 +205,26 @@ double
 tl_expr_pulse_spectrum(const tl_expr_pulse *pu, double f)
 {
 	double re = 0, im = 0, om = 2 * M_PI * f;
+	/*
+	 * e^{-i om t_k} by rotation, one sincos a frequency instead of one a
+	 * sample (the FRF grid's spectrum was most of a pulse lesson's load
+	 * time); the phasor is renormalised every 64 steps, so the rounding of
+	 * the product stays at a few ulp over the pulse's samples.
+	 */
+	double cr = cos(om * pu->dt), ci = -sin(om * pu->dt), zr = 1, zi = 0;
 
 	for (int i = 0; i < pu->n; i++) {
-		double w = (i == 0 || i == pu->n - 1) ? 0.5 : 1.0;
-		re += w * pu->a[i] * cos(om * i * pu->dt);
-		im -= w * pu->a[i] * sin(om * i * pu->dt);
+		double w = (i == 0 || i == pu->n - 1) ? 0.5 : 1.0, t;
+		re += w * pu->a[i] * zr;
+		im += w * pu->a[i] * zi;
+		t = zr * cr - zi * ci;
+		zi = zr * ci + zi * cr;
+		zr = t;
+		if ((i & 63) == 63) {
+			double r = hypot(zr, zi);
+			zr /= r;
+			zi /= r;
+		}
 	}
 	return hypot(re, im) * pu->dt / pu->p->delta_v;
 }
