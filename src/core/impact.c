@@ -38,7 +38,7 @@ setup_dofs(tl_impact *w)
 {
 	int n = 0;
 
-	w->ix = w->iz = w->ip = w->ib = -1;
+	w->ix = w->iz = w->ip = w->ib = w->iu = -1;
 	if (!w->opt.fixed_pelvis) {
 		w->ix = n;
 		w->dkind[n] = KIND_X;
@@ -78,6 +78,10 @@ setup_dofs(tl_impact *w)
 	if (w->have_seat) {
 		w->ib = n;
 		snprintf(w->cname[n++], sizeof w->cname[0], "backrest");
+		if (w->seat.frame_model == TL_FRAME_TWO_BODY) {
+			w->iu = n;   /* after ib: the backrest block is ib, iu */
+			snprintf(w->cname[n++], sizeof w->cname[0], "upper_frame");
+		}
 	}
 	w->n = n;
 	return TL_OK;
@@ -105,6 +109,33 @@ setup_seat(tl_impact *w, tl_error *err)
 	w->mb = s->back_mass;
 	w->bgx0 = s->back_cg * ebx;
 	w->bgz0 = s->back_cg * ebz;
+	if (s->frame_model == TL_FRAME_TWO_BODY) {
+		/* base frame on the recliner, upper frame on the hinge (seat.h);
+		 * kb, cbk, Ib: the base frame's coordinate as the implicit part
+		 * of the integrator sees it (impact_ode.c: a frozen approximation,
+		 * the whole backrest about the pivot) */
+		double m1, c1, I1, c2 = s->upper_cg;
+		tl_seat_base_frame(s, &m1, &c1, &I1);
+		w->ha = s->base_top;
+		w->hx0 = s->base_top * ebx;
+		w->hz0 = s->base_top * ebz;
+		w->m1 = m1;
+		w->c1 = c1;
+		w->I1 = I1;
+		w->m2 = s->upper_mass;
+		w->d2 = c2 - s->base_top;
+		/* parallel axes: I_pivot = J + m c^2, I_hinge = J + m d^2 */
+		w->I2h = s->upper_inertia - s->upper_mass * (c2 * c2 - w->d2 * w->d2);
+		w->kr = s->recliner_k;
+		w->cr = s->recliner_c;
+		w->kf = s->frame_k;
+		w->cf = s->frame_c;
+		w->kb = s->recliner_k;
+		w->cbk = s->recliner_c;
+		w->nzbase = 0;
+		while (w->nzbase < s->nzones && !tl_seat_zone_upper(s, w->nzbase))
+			w->nzbase++;
+	}
 	w->sa = sin(s->cushion_angle);
 	w->ca = cos(s->cushion_angle);
 	{
@@ -233,6 +264,8 @@ tl_impact_alloc(const tl_model *m, const tl_seat *s, const tl_impact_opts *opt,
 	}
 	if (w->ib >= 0)
 		w->info.backrest_settle = w->ysettled[w->ib];
+	if (w->iu >= 0)   /* the upper frame's rotation: the seatback's */
+		w->info.backrest_settle += w->ysettled[w->iu];
 	*out = w;
 	return TL_OK;
 fail:

@@ -25,7 +25,7 @@
 
 #define MAXB TL_OCC_MAX_BODIES
 #define MAXS TL_MAX_SEGMENTS
-#define MAXDOF (MAXS + 4 + TL_MAX_LIMBS)
+#define MAXDOF (MAXS + 5 + TL_MAX_LIMBS)   /* pelvis 3, joints, limbs, backrest 1 or 2 */
 #define MAXCH (64 + TL_SEAT_MAX_ZONES + 5 * MAXS)
 #define NENERGY 4                  /* W_pulse, D_dash, D_foam, D_fric */
 #define RAD2DEG (180.0 / M_PI)
@@ -54,6 +54,12 @@ typedef struct kin {
 	double hpsi[MAXB], hpsid[MAXB];   /* hinged limbs: rotation about the hinge */
 	double phi, phid, cb, sb;          /* backrest rotation; cos, sin of beta + phi */
 	double cph, sph;                   /* cos, sin of phi */
+	/* two_body frame (w->iu >= 0): the upper frame's rotation ups relative
+	 * to the base frame; cos, sin of phi + ups and of beta + phi + ups; the
+	 * hinge (sled frame) and its velocity.  Lumped: ups = 0, the upper
+	 * frame is the backrest, the hinge the pivot. */
+	double ups, upsd, ucph, usph, ucb, usb;
+	double hgx, hgz, hgvx, hgvz;
 	/* external forces per body: force and moment about the origin */
 	double fx[MAXB], fz[MAXB], mo[MAXB];
 } kin;
@@ -99,6 +105,7 @@ struct tl_impact {
 	double g;
 	int nseg, nchain, nbody;           /* segments; pelvis + segments; all bodies */
 	int n, nocc, ix, iz, ip, ib;
+	int iu;                            /* two_body: the upper frame's coordinate, -1: none */
 	int nw;                            /* friction states: one per contact point (+ head) */
 	int settling;                      /* 1: add SETTLE_DAMPING to the accelerations */
 	int jdof[MAXS];
@@ -109,6 +116,12 @@ struct tl_impact {
 	/* seat geometry, sled frame at phi = 0 */
 	double prx, prz, beta, cbeta, sbeta, c0, kb, cbk, Ib, mb, bgx0, bgz0;
 	double hax, haz, hbx, hbz;         /* head-restraint pad top and bottom, from the pivot */
+	/* two_body frame (seat.h): hinge at rest from the pivot (a along e_b),
+	 * base frame m1, its CG c1 along e_b, I1 about the pivot; upper frame
+	 * m2, CG d2 along its axis from the hinge, I2h about the hinge;
+	 * recliner and hinge springs and dashpots; the zone count on the base */
+	double hx0, hz0, ha, m1, c1, I1, m2, d2, I2h, kr, cr, kf, cf;
+	int nzbase;
 	double sa, ca;                     /* cushion angle */
 	/* integration */
 	const impact_method *method;       /* impact_methods[opt.method] */
@@ -156,6 +169,10 @@ void impact_kinematics(const tl_impact *w, const double *q, const double *qd, ki
 void impact_body_point(const kin *k, int b, double bx, double bz, double *px, double *pz,
 		       double *vx, double *vz);
 void impact_mass_matrix(const tl_impact *w, const kin *k, double *M);
+void impact_upper_point(const tl_impact *w, const kin *k, double x0, double z0, double *x,
+			double *z);
+double impact_backrest_tangent(const tl_impact *w, const kin *k, double px, double pz,
+			       double vx, double vz, double *vt);
 tl_status impact_kernel(const tl_impact *w, const double *q, const double *qd, const double *fw,
 			double *dfw, double as, double *Q, double *M, double *rates, kin *k,
 			kout *out, tl_error *err);

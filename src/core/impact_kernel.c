@@ -145,6 +145,50 @@ impact_kinematics(const tl_impact *w, const double *q, const double *qd, kin *k)
 	k->sph = sin(k->phi);
 	k->cb = w->cbeta * k->cph - w->sbeta * k->sph;
 	k->sb = w->sbeta * k->cph + w->cbeta * k->sph;
+	if (w->iu >= 0) {
+		/* two_body: the hinge H = P + R(phi) H0 moves with the base frame;
+		 * the upper frame turns by phi + ups about it */
+		double c, sn;
+		k->ups = q[w->iu];
+		k->upsd = qd[w->iu];
+		c = cos(k->phi + k->ups);
+		sn = sin(k->phi + k->ups);
+		k->ucph = c;
+		k->usph = sn;
+		k->ucb = w->cbeta * c - w->sbeta * sn;
+		k->usb = w->sbeta * c + w->cbeta * sn;
+		k->hgx = w->prx + k->cph * w->hx0 - k->sph * w->hz0;
+		k->hgz = w->prz + k->sph * w->hx0 + k->cph * w->hz0;
+		k->hgvx = -k->phid * (k->hgz - w->prz);
+		k->hgvz = k->phid * (k->hgx - w->prx);
+	} else {
+		k->ups = k->upsd = 0.0;
+		k->ucph = k->cph;
+		k->usph = k->sph;
+		k->ucb = k->cb;
+		k->usb = k->sb;
+		k->hgx = w->prx;
+		k->hgz = w->prz;
+		k->hgvx = k->hgvz = 0.0;
+	}
+}
+
+/*
+ * A point of the upper frame given at rest from the pivot (x0, z0): where
+ * it is at k.  Lumped: the backrest's point, turned by phi about the pivot.
+ */
+void
+impact_upper_point(const tl_impact *w, const kin *k, double x0, double z0, double *x, double *z)
+{
+	if (w->iu < 0) {
+		*x = w->prx + k->cph * x0 - k->sph * z0;
+		*z = w->prz + k->sph * x0 + k->cph * z0;
+		return;
+	}
+	x0 -= w->hx0;
+	z0 -= w->hz0;
+	*x = k->hgx + k->ucph * x0 - k->usph * z0;
+	*z = k->hgz + k->usph * x0 + k->ucph * z0;
 }
 
 void
@@ -206,38 +250,21 @@ typedef struct cpoint {
 } cpoint;
 
 /*
- * A point against the backrest foam, in the zone it is in; at the foam's two
- * ends the column area fades with the smoothstep f(s), so U = f(s) U_0(delta)
- * and the point also feels the tangential force -f'(s) U_0 along the
- * backrest (the gradient of U).  The reaction moment on the backrest about
- * its pivot goes to *Mb.
+ * The foam of zones z0..z1-1 at a point s along their frame, compressed
+ * delta: zone weights 1 inside a zone, blended across internal boundaries
+ * and faded at the backrest's two ends (smoothstep over FOAM_EDGE): U = sum
+ * w_i(s) U_i(delta) into *Uj, the elastic force into *Fel, the tangential
+ * -sum w_i' U_i (along e_b: -dU/ds) into *Fedge; *zi the zone the point is
+ * in.  (A zone on the other frame of a two_body backrest is the other
+ * frame's: the blend across base_frame_top is the two frames' sum.)
  */
 static tl_status
-backrest_point(const tl_impact *w, kin *k, const tl_occ_point *p, int j, double px, double pz,
-	       double vx, double vz, const double *fw, double *dfw, int want_U, double *Mb,
-	       kout *out, cpoint *c, tl_error *err)
+zone_foam(const tl_seat *st, const tl_occ_point *p, int z0, int z1, double s, double delta,
+	  int want_U, double *Fel, double *Uj, double *Fedge, int *zi, tl_error *err)
 {
-	const tl_seat *st = &w->seat;
-	const double nbx = k->cb, nbz = k->sb, ebx = -k->sb, ebz = k->cb;
-	const double phid = k->phid;
-	double rx = px - w->prx, rz = pz - w->prz;
-	double rn = rx * nbx + rz * nbz, s = rx * ebx + rz * ebz;
-	double s_lo = st->zone[0].s_min, s_hi = st->zone[st->nzones - 1].s_max;
-	double Fedge = 0.0, U0, delta, Fel, Uj, fx, fz;
-	int zi = -1;
+	double U0;
 
-	c->touch = 0;
-	c->vt = vx * ebx + vz * ebz - phid * rn;
-	if (dfw)
-		friction(st, 0.0, c->vt, fw[j], &dfw[j]);
-	delta = p->gap0 - (rn - w->c0);
-	if (delta <= 0.0 || s <= s_lo || s >= s_hi)
-		return TL_OK;
-	/* zone weights: 1 inside a zone, blended across internal
-	 * boundaries and faded at the two ends (smoothstep over
-	 * FOAM_EDGE): U = sum w_i(s) U_i(delta), tangential -sum w_i' U_i */
-	Fel = Uj = 0.0;
-	for (int zz = 0; zz < st->nzones; zz++) {
+	for (int zz = z0; zz < z1; zz++) {
 		const tl_seat_zone *z = &st->zone[zz];
 		double d1, d2, f1, f2, wz, wd, Fz;
 		/* a zone weighs only within half a blend of its ends */
@@ -260,14 +287,53 @@ backrest_point(const tl_impact *w, kin *k, const tl_occ_point *p, int j, double 
 		if (!isfinite(Fz))
 			return tl_error_set(err, TL_ERR_DIVERGED,
 					    "backrest foam zone '%s': non-finite force", z->name);
-		Fel += wz * Fz;
+		*Fel += wz * Fz;
 		if (want_U || wd != 0.0) {
-			Uj += wz * U0;
-			Fedge -= wd * U0;   /* along e_b: -dU/ds */
+			*Uj += wz * U0;
+			*Fedge -= wd * U0;   /* along e_b: -dU/ds */
 		}
-		if (zi < 0 || wz > 0.5)
-			zi = zz;
+		if (*zi < 0 || wz > 0.5)
+			*zi = zz;
 	}
+	return TL_OK;
+}
+
+/*
+ * A point against the backrest foam, in the zone it is in; at the foam's two
+ * ends the column area fades with the smoothstep f(s), so U = f(s) U_0(delta)
+ * and the point also feels the tangential force -f'(s) U_0 along the
+ * backrest (the gradient of U).  The reaction moment on the backrest about
+ * its pivot goes to *Mb.
+ */
+static tl_status
+backrest_point(const tl_impact *w, kin *k, const tl_occ_point *p, int j, double px, double pz,
+	       double vx, double vz, const double *fw, double *dfw, int want_U, double *Mb,
+	       kout *out, cpoint *c, tl_error *err)
+{
+	const tl_seat *st = &w->seat;
+	const double nbx = k->cb, nbz = k->sb, ebx = -k->sb, ebz = k->cb;
+	const double phid = k->phid;
+	double rx = px - w->prx, rz = pz - w->prz;
+	double rn = rx * nbx + rz * nbz, s = rx * ebx + rz * ebz;
+	double s_lo = st->zone[0].s_min, s_hi = st->zone[st->nzones - 1].s_max;
+	double Fedge = 0.0, delta, Fel, Uj, fx, fz;
+	int zi = -1;
+	tl_status st_z;
+
+	c->touch = 0;
+	c->vt = vx * ebx + vz * ebz - phid * rn;
+	if (dfw)
+		friction(st, 0.0, c->vt, fw[j], &dfw[j]);
+	delta = p->gap0 - (rn - w->c0);
+	if (delta <= 0.0 || s <= s_lo || s >= s_hi)
+		return TL_OK;
+	/* zone weights: 1 inside a zone, blended across internal
+	 * boundaries and faded at the two ends (smoothstep over
+	 * FOAM_EDGE): U = sum w_i(s) U_i(delta), tangential -sum w_i' U_i */
+	Fel = Uj = 0.0;
+	st_z = zone_foam(st, p, 0, st->nzones, s, delta, want_U, &Fel, &Uj, &Fedge, &zi, err);
+	if (st_z != TL_OK)
+		return st_z;
 	c->deltad = -(vx * nbx + vz * nbz + phid * s);
 	c->Fn = Fel * (1.0 + st->alpha * c->deltad);
 	if (c->Fn < 0.0)
@@ -286,6 +352,157 @@ backrest_point(const tl_impact *w, kin *k, const tl_occ_point *p, int j, double 
 	c->Fel = Fel;
 	c->U = Uj;
 	c->touch = 1;
+	return TL_OK;
+}
+
+/*
+ * A frame of a two_body backrest as a contact point sees it: a material
+ * point O of the frame on its line at s = s0 (the pivot, s0 = 0, for the
+ * base frame; the hinge, s0 = base_frame_top, for the upper frame), its
+ * velocity, the normal n and tangent e = R90 n, the angular velocity.
+ */
+typedef struct bframe {
+	double ox, oz, ovx, ovz, s0, nx, nz, ex, ez, om;
+} bframe;
+
+static void
+frame_of(const tl_impact *w, const kin *k, int upper, bframe *f)
+{
+	if (upper) {
+		f->ox = k->hgx;
+		f->oz = k->hgz;
+		f->ovx = k->hgvx;
+		f->ovz = k->hgvz;
+		f->s0 = w->ha;
+		f->nx = k->ucb;
+		f->nz = k->usb;
+		f->om = k->phid + k->upsd;
+	} else {
+		f->ox = w->prx;
+		f->oz = w->prz;
+		f->ovx = f->ovz = 0.0;
+		f->s0 = 0.0;
+		f->nx = k->cb;
+		f->nz = k->sb;
+		f->om = k->phid;
+	}
+	f->ex = -f->nz;
+	f->ez = f->nx;
+}
+
+/* A point P (velocity v) in frame f: its distance rn from the frame line,
+ * its place s along it, the sliding speed ds/dt and drn/dt (the frame's
+ * material point under P moves with O + om x (P - O)) */
+static void
+frame_coords(const bframe *f, double px, double pz, double vx, double vz, double *rn,
+	     double *s, double *vt, double *vn)
+{
+	double dx = px - f->ox, dz = pz - f->oz, ux = vx - f->ovx, uz = vz - f->ovz;
+
+	*rn = dx * f->nx + dz * f->nz;
+	*s = f->s0 + dx * f->ex + dz * f->ez;
+	*vt = ux * f->ex + uz * f->ez - f->om * *rn;
+	*vn = ux * f->nx + uz * f->nz + f->om * (*s - f->s0);
+}
+
+/* Friction's share of the upper frame at a point s along the base frame:
+ * a smoothstep over FOAM_EDGE centred on the hinge (the zones' blend). */
+static double
+upper_share(const tl_impact *w, double s)
+{
+	double d;
+
+	return smooth((s - w->ha) * (1.0 / FOAM_EDGE) + 0.5, &d);
+}
+
+double
+impact_backrest_tangent(const tl_impact *w, const kin *k, double px, double pz, double vx,
+			double vz, double *vt)
+{
+	bframe f0, f1;
+	double rn, s0, s1, vt0, vt1, vn, lam;
+
+	if (w->iu < 0) {
+		double rnl = (px - w->prx) * k->cb + (pz - w->prz) * k->sb;
+		if (vt)
+			*vt = -vx * k->sb + vz * k->cb - k->phid * rnl;
+		return -(px - w->prx) * k->sb + (pz - w->prz) * k->cb;
+	}
+	frame_of(w, k, 0, &f0);
+	frame_of(w, k, 1, &f1);
+	frame_coords(&f0, px, pz, vx, vz, &rn, &s0, &vt0, &vn);
+	frame_coords(&f1, px, pz, vx, vz, &rn, &s1, &vt1, &vn);
+	lam = upper_share(w, s0);
+	if (vt)
+		*vt = (1.0 - lam) * vt0 + lam * vt1;
+	return (1.0 - lam) * s0 + lam * s1;
+}
+
+/*
+ * A point against a two_body backrest: the zones of each frame in that
+ * frame's own coordinates (so U = U_base + U_upper, each the lumped law's
+ * of its zones, blended across base_frame_top as zones are), each frame's
+ * normal, damping and friction force applied at the point; the reactions'
+ * moments go to *Mb (about the pivot: phi turns both frames) and, for the
+ * upper frame, to *Mu (about the hinge).  One friction state per point,
+ * driven by the sliding speed blended over the hinge (upper_share); the
+ * friction force on each frame is -mu N_f w and its power is counted on
+ * that frame's own sliding speed, so the energy account stays exact.  It
+ * adds its energy and dissipation to *U, *dfoam, *dfric itself (c->touch
+ * stays 0 for the caller).
+ */
+static tl_status
+backrest_point_2f(const tl_impact *w, kin *k, const tl_occ_point *p, int j, double px,
+		  double pz, double vx, double vz, const double *fw, double *dfw, int want_U,
+		  double *Mb, double *Mu, double *U, double *dfoam, double *dfric, kout *out,
+		  cpoint *c, tl_error *err)
+{
+	const tl_seat *st = &w->seat;
+	bframe fr[2];
+	double rn[2], sf[2], vt[2], vn[2], lam;
+
+	c->touch = 0;
+	for (int f = 0; f < 2; f++) {
+		frame_of(w, k, f, &fr[f]);
+		frame_coords(&fr[f], px, pz, vx, vz, &rn[f], &sf[f], &vt[f], &vn[f]);
+	}
+	lam = upper_share(w, sf[0]);
+	if (dfw)
+		friction(st, 0.0, (1.0 - lam) * vt[0] + lam * vt[1], fw[j], &dfw[j]);
+	for (int f = 0; f < 2; f++) {
+		const int z0 = f ? w->nzbase : 0, z1 = f ? st->nzones : w->nzbase;
+		double delta = p->gap0 - (rn[f] - w->c0), Fel = 0.0, Uj = 0.0, Fedge = 0.0;
+		double deltad, Fn, Ft, fx, fz;
+		int zi = -1;
+		tl_status stz;
+
+		if (z0 >= z1 || delta <= 0.0)
+			continue;
+		stz = zone_foam(st, p, z0, z1, sf[f], delta, want_U, &Fel, &Uj, &Fedge, &zi, err);
+		if (stz != TL_OK)
+			return stz;
+		if (Fel == 0.0 && Fedge == 0.0)
+			continue;
+		deltad = -vn[f];
+		Fn = Fel * (1.0 + st->alpha * deltad);
+		if (Fn < 0.0)
+			Fn = 0.0;
+		Ft = friction(st, Fn, vt[f], fw[j], NULL);
+		fx = Fn * fr[f].nx + (Ft + Fedge) * fr[f].ex;
+		fz = Fn * fr[f].nz + (Ft + Fedge) * fr[f].ez;
+		add_force(k, p->body, px, pz, fx, fz);
+		*Mb -= cross(px - w->prx, pz - w->prz, fx, fz);
+		if (f)
+			*Mu -= cross(px - k->hgx, pz - k->hgz, fx, fz);
+		*U += Uj;
+		*dfoam += (Fn - Fel) * deltad;
+		*dfric -= Ft * vt[f];
+		if (out) {
+			if (zi >= 0)
+				out->zoneF[zi] += Fn;
+			out->Pfoam += Fel * deltad - Fedge * vt[f];
+		}
+	}
 	return TL_OK;
 }
 
@@ -325,6 +542,70 @@ cushion_point(const tl_impact *w, kin *k, const tl_occ_point *p, int j, double p
 }
 
 /*
+ * The head restraint of a two_body backrest: the lumped law (below) on the
+ * upper frame, which turns by phi + ups about the moving hinge; the
+ * reactions' moments about the pivot to *Mb and about the hinge to *Mu.
+ */
+static tl_status
+head_restraint_2f(const tl_impact *w, kin *k, int b, double cx, double cz, double cvx,
+		  double cvz, const double *fw, double *dfw, int want_U, double *Mb, double *Mu,
+		  double *U, double *dfoam, double *dfric, kout *out, tl_error *err)
+{
+	const tl_occupant *o = &w->occ;
+	const tl_seat *st = &w->seat;
+	const double om = k->phid + k->upsd;
+	double ax, az, bx, bz, ux, uz, lam, qx, qz, dist, delta;
+
+	impact_upper_point(w, k, w->hax, w->haz, &ax, &az);
+	impact_upper_point(w, k, w->hbx, w->hbz, &bx, &bz);
+	ux = bx - ax;
+	uz = bz - az;
+	lam = ((cx - ax) * ux + (cz - az) * uz) / (ux * ux + uz * uz);
+	lam = fmin(1.0, fmax(0.0, lam));
+	qx = ax + lam * ux;
+	qz = az + lam * uz;
+	dist = hypot(cx - qx, cz - qz);
+	delta = o->occ_R - dist;
+	if (dist > 0.0) {
+		double nx = (cx - qx) / dist, nz = (cz - qz) / dist, Uj = 0.0, Fel, Fn, Ft, vt;
+		double vqx = k->hgvx - om * (qz - k->hgz), vqz = k->hgvz + om * (qx - k->hgx);
+		double pcx = cx - o->occ_R * nx, pcz = cz - o->occ_R * nz;
+		double tx = -nz, tz = nx, deltad;
+		double vpx = cvx - k->om[b] * (pcz - cz), vpz = cvz + k->om[b] * (pcx - cx);
+		double vbx = k->hgvx - om * (pcz - k->hgz), vbz = k->hgvz + om * (pcx - k->hgx);
+
+		vt = (vpx - vbx) * tx + (vpz - vbz) * tz;
+		if (dfw)
+			friction(st, 0.0, vt, fw[o->npoints], &dfw[o->npoints]);
+		if (delta <= 0.0)
+			return TL_OK;
+		Fel = tl_foam_sphere(&st->hr_foam, o->occ_R, delta, want_U ? &Uj : NULL);
+		if (!isfinite(Fel))
+			return tl_error_set(err, TL_ERR_DIVERGED,
+					    "head-restraint foam: non-finite force");
+		deltad = -((cvx - vqx) * nx + (cvz - vqz) * nz);
+		Fn = Fel * (1.0 + st->alpha * deltad);
+		if (Fn < 0.0)
+			Fn = 0.0;
+		Ft = friction(st, Fn, vt, fw[o->npoints], NULL);
+		add_force(k, b, cx, cz, Fn * nx, Fn * nz);
+		add_force(k, b, pcx, pcz, Ft * tx, Ft * tz);
+		*Mb -= cross(qx - w->prx, qz - w->prz, Fn * nx, Fn * nz);
+		*Mb -= cross(pcx - w->prx, pcz - w->prz, Ft * tx, Ft * tz);
+		*Mu -= cross(qx - k->hgx, qz - k->hgz, Fn * nx, Fn * nz);
+		*Mu -= cross(pcx - k->hgx, pcz - k->hgz, Ft * tx, Ft * tz);
+		*U += Uj;
+		*dfoam += (Fn - Fel) * deltad;
+		*dfric -= Ft * vt;
+		if (out) {
+			out->hrF = Fn;
+			out->Pfoam += Fel * deltad;
+		}
+	}
+	return TL_OK;
+}
+
+/*
  * The back of the head (a sphere of radius occ_R about the occiput centre)
  * against the head-restraint pad, the segment A-B carried by the backrest:
  * the sphere law F = pi E R delta^2 / t (seat.h) along the normal from the
@@ -332,11 +613,12 @@ cushion_point(const tl_impact *w, kin *k, const tl_occ_point *p, int j, double p
  */
 static tl_status
 head_restraint(const tl_impact *w, kin *k, const double *fw, double *dfw, int want_U,
-	       double *Mb, double *U, double *dfoam, double *dfric, kout *out, tl_error *err)
+	       double *Mb, double *Mu, double *U, double *dfoam, double *dfric, kout *out,
+	       tl_error *err)
 {
 	const tl_occupant *o = &w->occ;
 	const tl_seat *st = &w->seat;
-	const double phid = k->phid;
+	double phid = k->phid;
 	int b = o->head + 1;
 	double cx, cz, cvx, cvz, ax, az, bx, bz, ux, uz, lam, qx, qz, dist, delta;
 	double cph = k->cph, sph = k->sph;
@@ -344,6 +626,11 @@ head_restraint(const tl_impact *w, kin *k, const double *fw, double *dfw, int wa
 	if (dfw)
 		dfw[o->npoints] = 0.0;
 	impact_body_point(k, b, o->occ_x, o->occ_z, &cx, &cz, &cvx, &cvz);
+	if (w->iu >= 0) {
+		/* two_body: the pad is on the upper frame (its sockets) */
+		return head_restraint_2f(w, k, b, cx, cz, cvx, cvz, fw, dfw, want_U, Mb, Mu, U,
+					 dfoam, dfric, out, err);
+	}
 	ax = w->prx + cph * w->hax - sph * w->haz;
 	az = w->prz + sph * w->hax + cph * w->haz;
 	bx = w->prx + cph * w->hbx - sph * w->hbz;
@@ -400,8 +687,8 @@ head_restraint(const tl_impact *w, kin *k, const double *fw, double *dfw, int wa
  * (backrest, cushion), then the head restraint.
  */
 static tl_status
-contacts(const tl_impact *w, kin *k, const double *fw, double *dfw, double *Mb, double *U,
-	 double *dfoam, double *dfric, kout *out, tl_error *err)
+contacts(const tl_impact *w, kin *k, const double *fw, double *dfw, double *Mb, double *Mu,
+	 double *U, double *dfoam, double *dfric, kout *out, tl_error *err)
 {
 	const tl_occupant *o = &w->occ;
 	const int want_U = out != NULL && out->foam_energy;   /* two logarithms a point */
@@ -413,7 +700,10 @@ contacts(const tl_impact *w, kin *k, const double *fw, double *dfw, double *Mb, 
 		tl_status st;
 
 		impact_body_point(k, p->body, p->bx, p->bz, &px, &pz, &vx, &vz);
-		if (p->surface == TL_OCC_BACKREST)
+		if (p->surface == TL_OCC_BACKREST && w->iu >= 0)
+			st = backrest_point_2f(w, k, p, j, px, pz, vx, vz, fw, dfw, want_U, Mb, Mu, U,
+					       dfoam, dfric, out, &c, err);
+		else if (p->surface == TL_OCC_BACKREST)
 			st = backrest_point(w, k, p, j, px, pz, vx, vz, fw, dfw, want_U, Mb, out, &c,
 					    err);
 		else
@@ -427,7 +717,7 @@ contacts(const tl_impact *w, kin *k, const double *fw, double *dfw, double *Mb, 
 		*dfric -= c.Ft * c.vt;
 	}
 	if (o->head >= 0)
-		return head_restraint(w, k, fw, dfw, want_U, Mb, U, dfoam, dfric, out, err);
+		return head_restraint(w, k, fw, dfw, want_U, Mb, Mu, U, dfoam, dfric, out, err);
 	return TL_OK;
 }
 
@@ -575,7 +865,7 @@ impact_kernel(const tl_impact *w, const double *q, const double *qd, const doubl
 {
 	const tl_occupant *o = &w->occ;
 	const int nb = w->nbody, nc = w->nchain;
-	double Mb = 0.0, U = 0.0, dfoam = 0.0, dfric = 0.0, ddash = 0.0, dW = 0.0;
+	double Mb = 0.0, Mu = 0.0, U = 0.0, dfoam = 0.0, dfric = 0.0, ddash = 0.0, dW = 0.0;
 	double SFx[MAXB + 1], SFz[MAXB + 1], SM[MAXB + 1];
 	double Fx[MAXB], Fz[MAXB], Mo[MAXB];
 	tl_status st;
@@ -596,7 +886,7 @@ impact_kernel(const tl_impact *w, const double *q, const double *qd, const doubl
 		dW += -m * as * k->gvx[b];
 	}
 	if (w->have_seat) {
-		st = contacts(w, k, fw, dfw, &Mb, &U, &dfoam, &dfric, out, err);
+		st = contacts(w, k, fw, dfw, &Mb, &Mu, &U, &dfoam, &dfric, out, err);
 		if (st != TL_OK)
 			return st;
 	}
@@ -645,7 +935,54 @@ impact_kernel(const tl_impact *w, const double *q, const double *qd, const doubl
 			}
 		}
 	}
-	if (w->ib >= 0) {
+	if (w->iu >= 0) {
+		/*
+		 * two_body (seat.h): base frame (m1, CG c1 e_b, I1 about the
+		 * pivot) turning by phi on the recliner, upper frame (m2, CG d2
+		 * along its axis from the hinge H = a e_b, I2h about H) by phi +
+		 * ups.  T = 1/2 [M11 phi'^2 + 2 M12 phi' ups' + M22 ups'^2], B =
+		 * m2 a d2, M11 = I1 + I2h + m2 a^2 + 2 B cos ups, M12 = I2h + B cos
+		 * ups, M22 = I2h (the double pendulum); Lagrange's equations move
+		 * the velocity products to the right: B sin ups (2 phi' ups' +
+		 * ups'^2) on phi, -B sin ups phi'^2 on ups.  phi's generalised
+		 * force is the moment about the pivot of everything on both
+		 * frames, ups's that about the hinge of what is on the upper one.
+		 */
+		const double phi = k->phi, phid = k->phid, ups = k->ups, upsd = k->upsd;
+		const double omu = phid + upsd, B = w->m2 * w->ha * w->d2;
+		const double cu = cos(ups), su = sin(ups);
+		double r1x = -w->c1 * k->sb, r1z = w->c1 * k->cb;
+		double g2x = k->hgx - w->d2 * k->usb, g2z = k->hgz + w->d2 * k->ucb;
+		double v1x = -phid * r1z, v2x = k->hgvx - omu * (g2z - k->hgz);
+		double f1x = -w->m1 * as, f1z = -w->m1 * w->g, f2x = -w->m2 * as, f2z = -w->m2 * w->g;
+		double Mr = -w->kr * phi - w->cr * phid, Mf = -w->kf * ups - w->cf * upsd;
+		double M11 = w->I1 + w->I2h + w->m2 * w->ha * w->ha + 2.0 * B * cu;
+		double M12 = w->I2h + B * cu, M22 = w->I2h;
+
+		if (Q) {
+			Q[w->ib] = Mb + Mr + cross(r1x, r1z, f1x, f1z) +
+				   cross(g2x - w->prx, g2z - w->prz, f2x, f2z) +
+				   B * su * (2.0 * phid * upsd + upsd * upsd);
+			Q[w->iu] = Mu + Mf + cross(g2x - k->hgx, g2z - k->hgz, f2x, f2z) -
+				   B * su * phid * phid;
+		}
+		ddash += w->cr * phid * phid + w->cf * upsd * upsd;
+		dW += f1x * v1x + f2x * v2x;
+		if (out) {
+			out->T += 0.5 * (M11 * phid * phid + 2.0 * M12 * phid * upsd +
+					 M22 * upsd * upsd);
+			out->Vg += w->m1 * w->g * (w->prz + r1z) + w->m2 * w->g * g2z;
+			out->Vel += 0.5 * w->kr * phi * phi + 0.5 * w->kf * ups * ups;
+			out->backM = Mr;
+		}
+		if (M) {
+			/* after the occupant block: impact_accelerations' 2 x 2 */
+			double *Mbk = M + w->nocc * w->nocc;
+			Mbk[0] = M11;
+			Mbk[1] = M12;
+			Mbk[2] = M22;
+		}
+	} else if (w->ib >= 0) {
 		double cph = k->cph, sph = k->sph;
 		double rx = cph * w->bgx0 - sph * w->bgz0, rz = sph * w->bgx0 + cph * w->bgz0;
 		double spring = -w->kb * k->phi - w->cbk * k->phid;
@@ -683,7 +1020,7 @@ impact_kernel(const tl_impact *w, const double *q, const double *qd, const doubl
 		out->Ufoam = U;
 	}
 	if (M)
-		impact_mass_matrix(w, k, M);
+		impact_mass_matrix(w, k, M);   /* the occupant block: the backrest's stays after it */
 	return TL_OK;
 }
 
@@ -695,7 +1032,19 @@ impact_accelerations(const tl_impact *w, double *Q, double *M, double *qdd, tl_e
 		qdd[d] = Q[d];
 	if (w->nocc > 0 && tl_dense_chol_solve(w->nocc, M, qdd) != 0)
 		return tl_error_set(err, TL_ERR_NOT_PD, "occupant mass matrix not positive definite");
-	if (w->ib >= 0)
+	if (w->iu >= 0) {
+		/* two_body: the backrest's 2 x 2 block, stored after the
+		 * occupant's by impact_kernel (positive definite: det = I2h I1 +
+		 * m2 a^2 (J2 + m2 d2^2 sin^2 ups) > 0) */
+		const double *Mbk = M + w->nocc * w->nocc;
+		double det = Mbk[0] * Mbk[2] - Mbk[1] * Mbk[1];
+		double qb = Q[w->ib], qu = Q[w->iu];
+		if (!(det > 0.0))
+			return tl_error_set(err, TL_ERR_NOT_PD,
+					    "backrest mass matrix not positive definite");
+		qdd[w->ib] = (Mbk[2] * qb - Mbk[1] * qu) / det;
+		qdd[w->iu] = (Mbk[0] * qu - Mbk[1] * qb) / det;
+	} else if (w->ib >= 0)
 		qdd[w->ib] = Q[w->ib] / w->Ib;
 	return TL_OK;
 }

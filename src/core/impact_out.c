@@ -386,6 +386,14 @@ if (w->nseat_pts > 0) {
 	p[11] = w->prz + sph * w->hbx + cph * w->hbz;
 	p[12] = w->prx + cph * w->hax - sph * w->haz;
 	p[13] = w->prz + sph * w->hax + cph * w->haz;
+	if (w->iu >= 0) {
+		/* two_body: the top of the foam and the pad on the upper frame
+		 * (the outline is drawn straight, without the kink at the hinge) */
+		impact_upper_point(w, k, w->c0 * w->cbeta - s_hi * w->sbeta,
+				   w->c0 * w->sbeta + s_hi * w->cbeta, &p[6], &p[7]);
+		impact_upper_point(w, k, w->hbx, w->hbz, &p[10], &p[11]);
+		impact_upper_point(w, k, w->hax, w->haz, &p[12], &p[13]);
+	}
 }
 }
 
@@ -457,7 +465,15 @@ impact_sample(tl_impact *w, double t, const double *y, const double *ydot, const
 	figure_channels(w, &k, row);
 	row[CH_PELVIS_DX] = k.hx;
 	row[CH_PELVIS_DZ] = k.hz;
-	if (w->ib >= 0) {
+	if (w->iu >= 0) {
+		/* two_body: the seatback turns with the upper frame */
+		row[CH_BACK_ROT] = (k.phi + k.ups) * RAD2DEG;
+		row[CH_RECLINER_ROT] = k.phi * RAD2DEG;
+		row[CH_FRAME_ROT] = k.ups * RAD2DEG;
+		row[CH_BACK_M] = out.backM;
+		for (int z = 0; z < w->seat.nzones; z++)
+			row[w->c_first_zone + z] = out.zoneF[z];
+	} else if (w->ib >= 0) {
 		row[CH_BACK_ROT] = k.phi * RAD2DEG;
 		row[CH_RECLINER_ROT] = w->kb / w->seat.recliner_k * k.phi * RAD2DEG;
 		row[CH_FRAME_ROT] = w->kb / w->seat.frame_k * k.phi * RAD2DEG;

@@ -38,7 +38,7 @@ tangential_positions(const tl_impact *w, const double *q, double *tpos)
 		double px, pz, vx, vz;
 		impact_body_point(&k, p->body, p->bx, p->bz, &px, &pz, &vx, &vz);
 		if (p->surface == TL_OCC_BACKREST)
-			tpos[j] = -(px - w->prx) * k.sb + (pz - w->prz) * k.cb;
+			tpos[j] = impact_backrest_tangent(w, &k, px, pz, vx, vz, NULL);
 		else
 			tpos[j] = px * w->ca + pz * w->sa;
 	}

@@ -52,6 +52,19 @@ const tl_param tl_backrest_params[] = {
 	{ "inertia", TL_PT_REAL, "kg m^2", 1, 0, 1000, 0,
 	  TL_PF_REQUIRED | TL_PF_MIN_OPEN | TL_PF_EDITABLE, S(back_inertia), 0,
 	  "moment of inertia about the pivot" },
+	/* frame_model = two_body (seat.h); read by the frame check below */
+	{ "frame_model", TL_PT_NAME, "", 1, 0, 0, 0, 0, S(frame_model_name), TL_FRAME_MODEL_MAX,
+	  "lumped (one rigid backrest, springs in series) or two_body (base and upper frame)" },
+	{ "base_frame_top", TL_PT_REAL, "m", 1, 0, 3, 0, 0, S(base_top), 0,
+	  "two_body: hinge of the upper frame on the base frame, along the backrest from the pivot" },
+	{ "recliner_damping", TL_PT_REAL, "N m s/rad", 1, 0, 1e8, 0, 0, S(recliner_c), 0,
+	  "two_body: damping of the recliner (base frame); frame_damping is the hinge's" },
+	{ "upper_mass", TL_PT_REAL, "kg", 1, 0, 1000, 0, 0, S(upper_mass), 0,
+	  "two_body: mass of the upper frame with the head restraint (the base frame has the rest)" },
+	{ "upper_cg_distance", TL_PT_REAL, "m", 1, 0, 3, 0, 0, S(upper_cg), 0,
+	  "two_body: its centre of gravity along the backrest from the pivot" },
+	{ "upper_inertia", TL_PT_REAL, "kg m^2", 1, 0, 1000, 0, 0, S(upper_inertia), 0,
+	  "two_body: its moment of inertia about the pivot (at rest)" },
 };
 const size_t tl_backrest_nparams = sizeof tl_backrest_params / sizeof tl_backrest_params[0];
 
@@ -122,6 +135,69 @@ const tl_param tl_zone_params[] = {
 };
 const size_t tl_zone_nparams = sizeof tl_zone_params / sizeof tl_zone_params[0];
 #undef Z
+
+int
+tl_seat_zone_upper(const tl_seat *s, int i)
+{
+	return s->frame_model == TL_FRAME_TWO_BODY && s->zone[i].s_min >= s->base_top - 1e-12;
+}
+
+void
+tl_seat_base_frame(const tl_seat *s, double *m, double *cg, double *inertia)
+{
+	double m1 = s->back_mass - s->upper_mass;
+
+	*m = m1;
+	*cg = m1 > 0.0 ? (s->back_mass * s->back_cg - s->upper_mass * s->upper_cg) / m1 : 0.0;
+	*inertia = s->back_inertia - s->upper_inertia;
+}
+
+/*
+ * frame_model and, for two_body, the split: the hinge inside the backrest,
+ * no zone across it, an upper frame that is a body (inertia about its CG
+ * >= 0) and a base frame left with a mass >= 0, an inertia about the pivot
+ * > 0 and >= m c^2 (the rest of a real body).  line: the [backrest]
+ * section's line (0: in memory).
+ */
+static tl_status
+check_frame(tl_seat *s, const char *file, int line, tl_error *err)
+{
+	double m1, c1, I1;
+	int at = s->frame_model_line ? s->frame_model_line : line;
+
+	if (s->frame_model_name[0] == '\0' || strcmp(s->frame_model_name, "lumped") == 0)
+		s->frame_model = TL_FRAME_LUMPED;
+	else if (strcmp(s->frame_model_name, "two_body") == 0)
+		s->frame_model = TL_FRAME_TWO_BODY;
+	else
+		return tl_error_at(err, TL_ERR_INVALID, file, at,
+				   "[backrest]: frame_model = '%s' (expected lumped or two_body)",
+				   s->frame_model_name);
+	if (s->frame_model != TL_FRAME_TWO_BODY)
+		return TL_OK;
+	if (!(s->base_top > 0.0) || !(s->upper_mass > 0.0) || !(s->upper_inertia > 0.0))
+		return tl_error_at(err, TL_ERR_INVALID, file, at,
+				   "[backrest]: frame_model = two_body needs base_frame_top, "
+				   "upper_mass and upper_inertia > 0");
+	for (int i = 0; i < s->nzones; i++)
+		if (s->zone[i].s_min < s->base_top - 1e-12 && s->zone[i].s_max > s->base_top + 1e-12)
+			return tl_error_at(err, TL_ERR_INVALID, file, s->zone[i].line,
+					   "zone '%s' (%.3g to %.3g m) straddles base_frame_top = "
+					   "%.3g m: a zone lies on one frame", s->zone[i].name,
+					   s->zone[i].s_min, s->zone[i].s_max, s->base_top);
+	if (s->upper_inertia < s->upper_mass * s->upper_cg * s->upper_cg * (1.0 - 1e-9))
+		return tl_error_at(err, TL_ERR_INVALID, file, at,
+				   "[backrest]: upper_inertia %.4g kg m^2 is below upper_mass x "
+				   "upper_cg_distance^2 = %.4g (no such body)", s->upper_inertia,
+				   s->upper_mass * s->upper_cg * s->upper_cg);
+	tl_seat_base_frame(s, &m1, &c1, &I1);
+	if (m1 < 0.0 || !(I1 > 0.0) || I1 < m1 * c1 * c1 * (1.0 - 1e-9))
+		return tl_error_at(err, TL_ERR_INVALID, file, at,
+				   "[backrest]: the base frame left by the upper frame (mass %.4g kg, "
+				   "CG %.4g m, inertia %.4g kg m^2 about the pivot) is no body: "
+				   "upper_mass <= mass, upper_inertia < inertia", m1, c1, I1);
+	return TL_OK;
+}
 
 double
 tl_seat_back_stiffness(const tl_seat *s)
@@ -213,6 +289,8 @@ tl_seat_from_ini(const tl_ini *doc, tl_seat *s, tl_error *err)
 		seen[k] = sec->line;
 		if (fixed[k].table == tl_head_restraint_params && tl_ini_find(sec, "height"))
 			s->hr_height_line = tl_ini_find(sec, "height")->line;
+		if (fixed[k].table == tl_backrest_params && tl_ini_find(sec, "frame_model"))
+			s->frame_model_line = tl_ini_find(sec, "frame_model")->line;
 		{
 			char what[32];
 			snprintf(what, sizeof what, "[%s]", sec->type);
@@ -228,6 +306,8 @@ tl_seat_from_ini(const tl_ini *doc, tl_seat *s, tl_error *err)
 	if (s->nzones == 0)
 		return tl_error_at(err, TL_ERR_INVALID, file, seen[1], "no [zone NAME] sections");
 	st = check_zones(s, file, err);
+	if (st == TL_OK)
+		st = check_frame(s, file, seen[1], err);
 	if (st != TL_OK)
 		return st;
 	snprintf(s->path, sizeof s->path, "%s", file);
@@ -269,7 +349,13 @@ tl_seat_validate(const tl_seat *s, tl_error *err)
 		if ((st = tl_params_check(tl_zone_params, tl_zone_nparams, &s->zone[i], what, err)))
 			return st;
 	}
-	return check_zones(s, NULL, err);
+	if ((st = check_zones(s, NULL, err)) != TL_OK)
+		return st;
+	{
+		tl_seat copy = *s;   /* the check parses the name into the (const) seat's copy */
+		copy.frame_model_line = 0;
+		return check_frame(&copy, NULL, 0, err);
+	}
 }
 
 /* ---- foam law ------------------------------------------------------ */

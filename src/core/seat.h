@@ -15,6 +15,20 @@
  *                         series through a massless rigid base frame:
  *                         k = (1/k_r + 1/k_f)^-1; the rotation splits as
  *                         phi_r = k phi / k_r, phi_f = k phi / k_f.
+ *                         (frame_model = lumped, the default.)
+ *   backrest, two bodies  frame_model = two_body: the paper's frame in two
+ *                         bodies.  The rigid base frame (the zones below
+ *                         base_frame_top) turns by phi about the pivot on
+ *                         the recliner spring k_r (and dashpot c_r); the
+ *                         upper frame (the zones above it, the head
+ *                         restraint) is hinged to it at s = base_frame_top
+ *                         on the frame line and turns by psi relative to it
+ *                         on the deformable seat frame's spring k_f and
+ *                         dashpot c_f.  Mass: the upper frame's mass, CG
+ *                         and inertia are given (upper_*); the base frame
+ *                         has the rest of the backrest's (mass - upper_mass,
+ *                         first and second moments by subtraction, all about
+ *                         the pivot at rest).
  *   backrest foam         zones along the backrest (lower, middle, upper),
  *                         each a Winkler layer (modulus E, thickness t,
  *                         contact width) on the suspension (a Winkler
@@ -76,6 +90,14 @@ typedef struct tl_foam {
 	double support;    /* support stiffness per contact area, N/m^3 (0: rigid) */
 } tl_foam;
 
+/* [backrest] frame_model (seat.h above) */
+typedef enum tl_frame_model {
+	TL_FRAME_LUMPED = 0,       /* one rigid backrest on k_r, k_f in series */
+	TL_FRAME_TWO_BODY = 1      /* base frame on k_r, upper frame hinged on k_f */
+} tl_frame_model;
+
+#define TL_FRAME_MODEL_MAX 16
+
 typedef struct tl_seat_zone {
 	char name[TL_NAME_MAX];
 	double s_min, s_max;   /* extent along the backrest from the pivot, m */
@@ -96,6 +118,15 @@ typedef struct tl_seat {
 	double back_mass;           /* moving backrest mass, kg */
 	double back_cg;             /* its CG along the backrest from the pivot, m */
 	double back_inertia;        /* about the pivot, kg m^2 */
+	/* frame_model = two_body (unused when lumped) */
+	char frame_model_name[TL_FRAME_MODEL_MAX];   /* as written; "" = lumped */
+	int frame_model;            /* tl_frame_model */
+	int frame_model_line;       /* line of the key (0: absent) */
+	double base_top;            /* hinge of the upper frame, m along the backrest from the pivot */
+	double recliner_c;          /* recliner dashpot, N m s/rad */
+	double upper_mass;          /* upper frame (with the head restraint), kg */
+	double upper_cg;            /* its CG along the backrest from the pivot, m */
+	double upper_inertia;       /* its inertia about the pivot, kg m^2 */
 	/* backrest foam zones, bottom to top */
 	int nzones;
 	tl_seat_zone zone[TL_SEAT_MAX_ZONES];
@@ -159,6 +190,14 @@ tl_status tl_seat_from_ini(const tl_ini *doc, tl_seat *s, tl_error *err);
 
 /* Check a seat edited in memory (bounds, zone order). */
 tl_status tl_seat_validate(const tl_seat *s, tl_error *err);
+
+/*
+ * The two_body frame's split (seat.h above): zone i is on the upper frame
+ * (1) or the base frame (0); the base frame's mass, CG (from the pivot) and
+ * inertia about the pivot, by subtraction from the backrest's.
+ */
+int tl_seat_zone_upper(const tl_seat *s, int i);
+void tl_seat_base_frame(const tl_seat *s, double *m, double *cg, double *inertia);
 
 /* Series recliner + frame stiffness k = (1/k_r + 1/k_f)^-1, N m/rad. */
 double tl_seat_back_stiffness(const tl_seat *s);
