@@ -1252,6 +1252,318 @@ test_resolved(void)
 	CHECK(tl_metric_resolved(2.5e-9, 0.0) == 2.5e-9, "no tolerance: unchanged");
 }
 
+
+/* ---- the two_body backrest frame (seat.h frame_model) ------------------ */
+
+/* The coordinate named name, or -1. */
+static int
+coord(const tl_impact *w, const char *name)
+{
+	for (int d = 0; d < tl_impact_get_info(w)->ndof; d++)
+		if (strcmp(tl_impact_coord_name(w, d), name) == 0)
+			return d;
+	return -1;
+}
+
+static int
+read_2frame(tl_seat *s)
+{
+	tl_error err;
+
+	if (tl_seat_read(srcpath("data/seats/paper-seat-2frame.ini"), s, &err) != TL_OK) {
+		CHECK(0, "two-body seat: %s", err.text);
+		return -1;
+	}
+	return 0;
+}
+
+/*
+ * Statics against a closed form: the block (a pelvis on the cushion, no
+ * backrest points, no head) leaves the backrest loaded by its own weight
+ * only.  The weight of the upper frame is a moment M_u = m2 g d2 sin(beta +
+ * phi + psi) on it about the hinge, which must turn it by psi = M_u / k_f
+ * relative to the base frame; everything on both frames is a moment M_p =
+ * g [m1 c1 sin(beta + phi) + m2 (a sin(beta + phi) + d2 sin(beta + phi +
+ * psi))] about the pivot, which must turn the base frame by phi = M_p / k_r.
+ * Solved here by fixed-point iteration; the paper's recliner and one 1000
+ * times softer (its doubtful unit), so that phi is large.
+ */
+static void
+test_two_body_statics(void)
+{
+	tl_model m;
+	tl_seat s;
+
+	if (model_from_text(sit_text, &m) != 0 || read_2frame(&s) != 0)
+		return;
+	CHECK(s.frame_model == TL_FRAME_TWO_BODY, "paper-seat-2frame.ini is two_body");
+	for (int pass = 0; pass < 2; pass++) {
+		tl_impact_opts o;
+		tl_impact *w;
+		tl_error err;
+		double m1, c1, I1, m2 = s.upper_mass, a = s.base_top, d2 = s.upper_cg - s.base_top;
+		double g = m.gravity, be = s.back_angle, phi = 0, psi = 0, Mu, Mp;
+		int ib, iu;
+
+		if (pass == 1)
+			s.recliner_k = 3.3e3;
+		tl_seat_base_frame(&s, &m1, &c1, &I1);
+		s.cushion_angle = 0.0;
+		tl_impact_opts_default(&o);
+		o.duration = 0.01;
+		if (tl_impact_alloc(&m, &s, &o, &w, &err) != TL_OK) {
+			CHECK(0, "two-body statics: %s", err.text);
+			return;
+		}
+		ib = coord(w, "backrest");
+		iu = coord(w, "upper_frame");
+		CHECK(ib >= 0 && iu == ib + 1, "two_body: coordinates backrest, upper_frame");
+		if (ib < 0 || iu < 0) {
+			tl_impact_free(w);
+			return;
+		}
+		for (int it = 0; it < 200; it++) {
+			psi = m2 * g * d2 * sin(be + phi + psi) / s.frame_k;
+			phi = g * (m1 * c1 * sin(be + phi) +
+				   m2 * (a * sin(be + phi) + d2 * sin(be + phi + psi))) / s.recliner_k;
+		}
+		Mu = m2 * g * d2 * sin(be + phi + psi);
+		Mp = g * (m1 * c1 * sin(be + phi) + m2 * (a * sin(be + phi) + d2 * sin(be + phi + psi)));
+		CHECK_REL("upper frame turns by M_u / k_frame about its hinge",
+			  tl_impact_settled(w)[iu], Mu / s.frame_k, 1e-7);
+		CHECK_REL("base frame turns by M_pivot / k_recliner", tl_impact_settled(w)[ib],
+			  Mp / s.recliner_k, 1e-7);
+		CHECK_REL("the seatback's settled rotation is the upper frame's",
+			  tl_impact_get_info(w)->backrest_settle, phi + psi, 1e-7);
+		if (tl_impact_start(w, zero_fn, NULL, &err) == TL_OK)
+			CHECK_REL("backrest_moment is the recliner's", chan(w, "backrest_moment", 0),
+				  -s.recliner_k * tl_impact_settled(w)[ib], 1e-9);
+		else
+			CHECK(0, "two-body statics: start: %s", err.text);
+		tl_impact_free(w);
+	}
+}
+
+/* A constant sled acceleration (its address), for the free backrest. */
+static double
+const_pulse(const void *p, double t)
+{
+	(void)t;
+	return *(const double *)p;
+}
+
+/*
+ * Dynamics against an independent Lagrange integration: the same block, so
+ * the backrest moves alone (its contacts open), soft springs, a constant
+ * 3 g pulse from the settled state.  The test's equations are those of a
+ * double pendulum in ABSOLUTE angles th1 = beta + phi, th2 = beta + phi +
+ * psi (the kernel uses phi and the relative psi, with its own mass matrix
+ * and velocity products):
+ *   (I1 + m2 a^2) th1'' + B cos(th1 - th2) th2'' = Q1 - B sin(th1 - th2) th2'^2
+ *   B cos(th1 - th2) th1'' + I2h th2'' = Q2 + B sin(th1 - th2) th1'^2
+ * B = m2 a d2, Q1, Q2 = -dV/dth of gravity, the pulse's fictitious force
+ * and the springs, with the dashpots; RK4 at 0.05 ms.
+ */
+typedef struct bp {
+	double m1, c1, I1, m2, a, d2, I2h, kr, cr, kf, cf, be, g, as;
+} bp;
+
+static void
+bp_rhs(const bp *p, const double *y, double *dy)
+{
+	double t1 = y[0], t2 = y[1], w1 = y[2], w2 = y[3], B = p->m2 * p->a * p->d2;
+	double cd = cos(t1 - t2), sd = sin(t1 - t2), A11 = p->I1 + p->m2 * p->a * p->a;
+	double A12 = B * cd, A22 = p->I2h, det = A11 * A22 - A12 * A12;
+	double phid = w1, psid = w2 - w1;
+	double Q1 = p->g * (p->m1 * p->c1 + p->m2 * p->a) * sin(t1) +
+		    p->as * (p->m1 * p->c1 + p->m2 * p->a) * cos(t1) - p->kr * (t1 - p->be) +
+		    p->kf * (t2 - t1) - p->cr * phid + p->cf * psid - B * sd * w2 * w2;
+	double Q2 = p->g * p->m2 * p->d2 * sin(t2) + p->as * p->m2 * p->d2 * cos(t2) -
+		    p->kf * (t2 - t1) - p->cf * psid + B * sd * w1 * w1;
+
+	dy[0] = w1;
+	dy[1] = w2;
+	dy[2] = (A22 * Q1 - A12 * Q2) / det;
+	dy[3] = (A11 * Q2 - A12 * Q1) / det;
+}
+
+static void
+test_two_body_dynamics(void)
+{
+	const double T = 0.2, h = 5e-5;
+	tl_model m;
+	tl_seat s;
+	tl_impact_opts o;
+	tl_impact *w;
+	tl_error err;
+	bp p;
+	double y[4], as = 3 * TL_G0, m1, c1, I1;
+	const double *q;
+	int ib, iu, n;
+
+	if (model_from_text(sit_text, &m) != 0 || read_2frame(&s) != 0)
+		return;
+	s.cushion_angle = 0.0;
+	s.recliner_k = 400;
+	s.recliner_c = 2;
+	s.frame_k = 150;
+	tl_seat_base_frame(&s, &m1, &c1, &I1);
+	tl_impact_opts_default(&o);
+	o.duration = T;
+	o.tol = 1e-10;
+	if (tl_impact_alloc(&m, &s, &o, &w, &err) != TL_OK) {
+		CHECK(0, "two-body dynamics: %s", err.text);
+		return;
+	}
+	ib = coord(w, "backrest");
+	iu = coord(w, "upper_frame");
+	n = tl_impact_get_info(w)->ndof;
+	q = tl_impact_settled(w);
+	p = (bp){ m1, c1, I1, s.upper_mass, s.base_top, s.upper_cg - s.base_top, 0, s.recliner_k,
+		  s.recliner_c, s.frame_k, s.frame_c, s.back_angle, m.gravity, as };
+	p.I2h = s.upper_inertia - s.upper_mass * (s.upper_cg * s.upper_cg - p.d2 * p.d2);
+	y[0] = s.back_angle + q[ib];
+	y[1] = s.back_angle + q[ib] + q[iu];
+	y[2] = y[3] = 0.0;
+	if (tl_impact_run(w, const_pulse, &as, &err) != TL_OK) {
+		CHECK(0, "two-body dynamics run: %s", err.text);
+		tl_impact_free(w);
+		return;
+	}
+	for (int step = 0; step < (int)lround(T / h); step++) {
+		double k1[4], k2[4], k3[4], k4[4], yt[4];
+		bp_rhs(&p, y, k1);
+		for (int i = 0; i < 4; i++)
+			yt[i] = y[i] + 0.5 * h * k1[i];
+		bp_rhs(&p, yt, k2);
+		for (int i = 0; i < 4; i++)
+			yt[i] = y[i] + 0.5 * h * k2[i];
+		bp_rhs(&p, yt, k3);
+		for (int i = 0; i < 4; i++)
+			yt[i] = y[i] + h * k3[i];
+		bp_rhs(&p, yt, k4);
+		for (int i = 0; i < 4; i++)
+			y[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+	}
+	q = tl_impact_state(w);
+	CHECK(fabs(y[0] - s.back_angle) > 0.2 && fabs(y[1] - y[0]) > 0.2,
+	      "the frames swing far (phi %g, psi %g rad)", y[0] - s.back_angle, y[1] - y[0]);
+	CHECK_ABS("two-body: phi after 0.2 s (independent Lagrange)", q[ib], y[0] - s.back_angle,
+		  1e-7);
+	CHECK_ABS("two-body: psi after 0.2 s (independent Lagrange)", q[iu], y[1] - y[0], 1e-7);
+	CHECK_ABS("two-body: phi' (independent Lagrange)", q[n + ib], y[2], 1e-6);
+	CHECK_ABS("two-body: psi' (independent Lagrange)", q[n + iu], y[3] - y[2], 1e-6);
+	CHECK_ABS("no contact with the backrest", chan(w, "f_head_restraint", 100), 0, 0);
+	CHECK(tl_impact_get_info(w)->energy_error < 1e-7, "free backrest energy account: %g",
+	      tl_impact_get_info(w)->energy_error);
+	tl_impact_free(w);
+}
+
+/*
+ * A full run on the two_body seat: the energy account closes (contacts on
+ * both frames, the blend across the hinge, the head restraint on the upper
+ * frame) and converges with the tolerance; the recliner and frame channels
+ * are the two coordinates, the seatback's their sum.
+ */
+static void
+test_two_body_full_run(const tl_model *m)
+{
+	tl_seat s;
+	tl_pulse p;
+	tl_error err;
+	double e[2] = { 1, 1 };
+
+	if (read_2frame(&s) != 0)
+		return;
+	if (tl_pulse_read(srcpath("data/pulses/euroncap-medium.ini"), &p, &err) != TL_OK) {
+		CHECK(0, "pulse: %s", err.text);
+		return;
+	}
+	for (int r = 0; r < 2; r++) {
+		tl_impact_opts o;
+		tl_impact *w;
+		tl_impact_opts_default(&o);
+		o.tol = r ? 1e-8 : 1e-5;
+		if (tl_impact_alloc(m, &s, &o, &w, &err) != TL_OK ||
+		    tl_impact_run(w, pulse_fn, &p, &err) != TL_OK) {
+			CHECK(0, "two-body run: %s", err.text);
+			tl_impact_free(w);
+			break;
+		}
+		e[r] = tl_impact_get_info(w)->energy_error;
+		if (r == 0) {
+			int last = tl_impact_nsamples(w) - 1, ib = coord(w, "backrest");
+			int iu = coord(w, "upper_frame");
+			const double *y = tl_impact_state(w), *y0 = tl_impact_settled(w);
+			double hr = 0;
+			CHECK(tl_impact_get_info(w)->energy_scale > 100, "the pulse does work");
+			CHECK_ABS("recliner_rot = phi", chan(w, "recliner_rot", last),
+				  (y[ib] - y0[ib]) * 180 / M_PI, 1e-9);
+			CHECK_ABS("frame_rot = psi", chan(w, "frame_rot", last),
+				  (y[iu] - y0[iu]) * 180 / M_PI, 1e-9);
+			CHECK_ABS("backrest_rot = phi + psi", chan(w, "backrest_rot", last),
+				  chan(w, "recliner_rot", last) + chan(w, "frame_rot", last), 1e-9);
+			for (int i = 0; i <= last; i++)
+				hr = fmax(hr, chan(w, "f_head_restraint", i));
+			CHECK(hr > 100, "the head meets the restraint on the upper frame (%g N)", hr);
+		}
+		tl_impact_free(w);
+	}
+	CHECK(e[0] < 1e-5, "two-body: energy account closes at 1e-5 (%g)", e[0]);
+	/* measured: 2.3e-6 at 1e-5, 2.2e-7 at 1e-8, 1.4e-8 at 1e-10 (the stiff
+	 * recliner, 3.3e6 N m/rad on the light base frame, keeps the steps
+	 * stability-limited, so the default run is already accurate and the
+	 * account tightens slowly) */
+	CHECK(e[1] < 1e-6 && e[1] < 0.2 * e[0], "two-body: closure converges (%g at 1e-8)", e[1]);
+	tl_pulse_done(&p);
+}
+
+/*
+ * The switch off is today's model: a lumped seat that says frame_model =
+ * lumped and carries two_body keys runs exactly (every sample, bit for bit)
+ * as the shipped seat without them.
+ */
+static void
+test_two_body_switch_off(const tl_model *m, const tl_seat *s0)
+{
+	tl_seat s = *s0;
+	tl_pulse p;
+	tl_error err;
+	tl_impact *w[2] = { NULL, NULL };
+	int same = 1;
+
+	if (tl_pulse_read(srcpath("data/pulses/euroncap-medium.ini"), &p, &err) != TL_OK) {
+		CHECK(0, "pulse: %s", err.text);
+		return;
+	}
+	snprintf(s.frame_model_name, sizeof s.frame_model_name, "lumped");
+	s.base_top = 0.1;
+	s.upper_mass = 10;
+	s.upper_cg = 0.45;
+	s.upper_inertia = 2.5;
+	s.recliner_c = 50;
+	CHECK(tl_seat_validate(&s, &err) == TL_OK && s.frame_model == TL_FRAME_LUMPED,
+	      "frame_model = lumped validates");
+	for (int r = 0; r < 2; r++) {
+		tl_impact_opts o;
+		tl_impact_opts_default(&o);
+		if (tl_impact_alloc(m, r ? &s : s0, &o, &w[r], &err) != TL_OK ||
+		    tl_impact_run(w[r], pulse_fn, &p, &err) != TL_OK)
+			CHECK(0, "switch-off run: %s", err.text);
+	}
+	if (w[0] && w[1]) {
+		size_t nv = (size_t)tl_impact_nsamples(w[0]) * (size_t)tl_impact_nchannels(w[0]);
+		same = tl_impact_nsamples(w[0]) == tl_impact_nsamples(w[1]) &&
+		       tl_impact_nchannels(w[0]) == tl_impact_nchannels(w[1]) &&
+		       memcmp(tl_impact_data(w[0]), tl_impact_data(w[1]), nv * sizeof(double)) == 0;
+		CHECK(same, "frame_model = lumped with two_body keys: the same run, bit for bit");
+		CHECK(coord(w[1], "upper_frame") < 0, "lumped: no upper-frame coordinate");
+	}
+	tl_impact_free(w[0]);
+	tl_impact_free(w[1]);
+	tl_pulse_done(&p);
+}
+
 int
 main(void)
 {
@@ -1277,5 +1589,9 @@ main(void)
 	test_undefined_rise(&m, &s);
 	test_resolved();
 	test_memory_cap(&m, &s);
+	test_two_body_statics();
+	test_two_body_dynamics();
+	test_two_body_full_run(&m);
+	test_two_body_switch_off(&m, &s);
 	return check_done("test_impact");
 }
