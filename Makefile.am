@@ -168,7 +168,8 @@ dist_models_DATA = \
 
 seatsdir = $(pkgdatadir)/seats
 dist_seats_DATA = \
-	data/seats/paper-seat.ini
+	data/seats/paper-seat.ini \
+	data/seats/paper-seat-2frame.ini
 
 rangesdir = $(pkgdatadir)/ranges
 dist_ranges_DATA = \
@@ -337,6 +338,7 @@ TESTS = $(check_PROGRAMS) \
 	tests/parser_cuts.sh \
 	tests/lesson_limits.sh \
 	tests/messages.sh \
+	tests/seat_frame.sh \
 	tests/stdout_full.sh \
 	tests/output_files.sh \
 	tests/clang.sh \
@@ -352,7 +354,7 @@ EXTRA_DIST += tests/parser_cuts.sh tests/lesson_limits.sh tests/messages.sh test
 	tests/paramname.sh
 EXTRA_DIST += tests/cli.sh tests/parser_errors.sh tests/independent.sh tests/lesson.sh \
 	tests/independent_modes.py tests/independent_damping.py tests/man.sh tests/lib.sh
-EXTRA_DIST += tests/pulse.sh tests/impact.sh
+EXTRA_DIST += tests/pulse.sh tests/impact.sh tests/seat_frame.sh
 EXTRA_DIST += tests/identify.sh
 
 ## The interactive application: its parts without a terminal, the key table
