@@ -173,7 +173,8 @@ dist_seats_DATA = \
 
 rangesdir = $(pkgdatadir)/ranges
 dist_ranges_DATA = \
-	data/ranges/paper-seat.ini
+	data/ranges/paper-seat.ini \
+	data/ranges/paper-seat-2frame.ini
 
 priorsdir = $(pkgdatadir)/priors
 dist_priors_DATA = \

@@ -64,4 +64,14 @@ sed 1,2d "$TMPD/lumped.out" >"$TMPD/a"
 sed 1,2d "$TMPD/out" >"$TMPD/b"
 cmp -s "$TMPD/a" "$TMPD/b" || fail "frame_model = lumped: not the same report"
 
+# its ranges file: every range reaches the two-body seat (no straddled
+# zone when the hinge moves with the base frame's top)
+run compare -s "$two" --sensitivity="$top_srcdir/data/ranges/paper-seat-2frame.ini" --csv --duration 20
+expect_status 0 "compare --sensitivity over paper-seat-2frame ranges"
+checks=$((checks + 1))
+grep '^base_frame_top,' "$TMPD/out" | grep -q 'straddles' && fail "base_frame_top range straddles a zone"
+checks=$((checks + 1))
+[ "$(grep -c '^base_frame_top,0.0[8],\|^base_frame_top,0.12,' "$TMPD/out")" -eq 2 ] ||
+	fail "both ends of base_frame_top run: $(grep '^base_frame_top' "$TMPD/out")"
+
 finish
