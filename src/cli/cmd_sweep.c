@@ -90,11 +90,7 @@ catch_stop(void)
 void
 sweep_fmt_exact(double v, char *buf, size_t size)
 {
-	for (int d = 15; d <= 17; d++) {
-		snprintf(buf, size, "%.*g", d, v);
-		if (strtod(buf, NULL) == v)
-			return;
-	}
+	tl_csv_real_exact(v, buf, size);
 }
 
 static const char *
@@ -179,7 +175,8 @@ sweep_format_row(long run, const tl_study *s, const double *x, const sweep_args 
 
 void
 sweep_run_point(const tl_study *s, const sweep_args *a, const sweep_inputs *in, long run,
-		const double *x, tl_model *m, tl_seat *seat, tl_pulse *p, char **row)
+		const double *x, tl_model *m, tl_seat *seat, tl_pulse *p, tl_impact **ws,
+		char **row)
 {
 	tl_impact_metrics mt[2];
 	tl_error err;
@@ -201,7 +198,7 @@ sweep_run_point(const tl_study *s, const sweep_args *a, const sweep_inputs *in, 
 		o.rate = a->rate;
 		o.duration = a->duration / 1e3;
 		o.tol = a->tol;
-		if (tl_study_impact(m, seat, p, &o, &mt[t], &err) != TL_OK) {
+		if (tl_study_impact(m, seat, p, &o, &ws[t], &mt[t], &err) != TL_OK) {
 			ok = 0;
 			snprintf(why, sizeof why, "%s%s%s", a->ntorso > 1 ? torso_name(a->torso[t]) : "",
 				 a->ntorso > 1 ? ": " : "", err.text);
@@ -796,6 +793,7 @@ worker_main(const tl_study *s, const sweep_args *a, const sweep_inputs *in, cons
 {
 	tl_model *m = malloc(sizeof *m);
 	tl_seat *seat = malloc(sizeof *seat);
+	tl_impact *ws[2] = { NULL, NULL };  /* one workspace a torso, reused run to run */
 	tl_pulse p;
 
 	signal(SIGINT, SIG_DFL);
@@ -805,7 +803,7 @@ worker_main(const tl_study *s, const sweep_args *a, const sweep_inputs *in, cons
 	for (long i = w; i < npending; i += nw) {
 		char *row = NULL;
 		size_t n, done = 0;
-		sweep_run_point(s, a, in, pending[i], tl_study_point(s, pending[i]), m, seat, &p,
+		sweep_run_point(s, a, in, pending[i], tl_study_point(s, pending[i]), m, seat, &p, ws,
 				&row);
 		if (row == NULL)
 			_exit(TL_EXIT_SOFTWARE);
@@ -820,6 +818,8 @@ worker_main(const tl_study *s, const sweep_args *a, const sweep_inputs *in, cons
 		}
 		free(row);
 	}
+	tl_impact_free(ws[0]);
+	tl_impact_free(ws[1]);
 	_exit(0);
 }
 

@@ -79,9 +79,12 @@ int sweep_format_header(const tl_study *s, const sweep_args *a, const sweep_inpu
 /* One run's row (values x, the metrics of each torso, status), '\n' ended, malloc'ed. */
 char *sweep_format_row(long run, const tl_study *s, const double *x, const sweep_args *a,
 		       const tl_impact_metrics *m, int ok, const char *why);
-/* Run the point x as row `run` on copies m, seat, p of the inputs; *row as above (NULL: out of memory). */
+/* Run the point x as row `run` on copies m, seat, p of the inputs, in the workspaces
+ * ws[torso] (NULL: made here, kept for the next run; tl_impact_free them after);
+ * *row as above (NULL: out of memory). */
 void sweep_run_point(const tl_study *s, const sweep_args *a, const sweep_inputs *in, long run,
-		     const double *x, tl_model *m, tl_seat *seat, tl_pulse *p, char **row);
+		     const double *x, tl_model *m, tl_seat *seat, tl_pulse *p, tl_impact **ws,
+		     char **row);
 /* The shortest %.Ng (15 to 17 digits) that reads back as v. */
 void sweep_fmt_exact(double v, char *buf, size_t size);
 

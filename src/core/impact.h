@@ -75,7 +75,8 @@
  *
  * Sequence (GSL habit, steppable so that the application shows progress):
  *     tl_impact_alloc   place the occupant, settle it under gravity (a static
- *                       solve, cached: it does not depend on the pulse)
+ *                       solve, cached: it does not depend on the pulse);
+ *                       tl_impact_setup does it again in the same memory
  *     tl_impact_start   set the pulse, start from the settled state
  *     tl_impact_step    one integrator step; samples up to the new time
  *     tl_impact_finished 1 when the duration is reached
@@ -127,6 +128,12 @@ typedef struct tl_impact_opts {
 	int no_seat;         /* 1: no seat at all, a free occupant (tests: free fall) */
 	int fixed_pelvis;    /* 1: pelvis held to the sled (tests: pendulum) */
 	int settle;          /* 1: static settling under gravity first (default 1) */
+	double settle_hmax;  /* largest integrator step while settling, s, in [0, 0.6]; 0:
+			        the default, 30 ms (impact_settle.c: there is no pulse to
+			        skip); the run's 2 ms limit gives the slower settle of
+			        before, for comparison (tests/test_impact_fast) */
+	int figures_only;    /* 1: keep only the channels the metrics read (metrics.h) and
+			        skip what only the others need (default 0; a study's runs) */
 } tl_impact_opts;
 
 void tl_impact_opts_default(tl_impact_opts *o);
@@ -180,6 +187,20 @@ tl_status tl_impact_alloc(const tl_model *m, const tl_seat *s, const tl_impact_o
 			  tl_impact **out, tl_error *err);
 void tl_impact_free(tl_impact *w);
 
+/*
+ * Set an existing workspace up again for m, s and o, as tl_impact_alloc
+ * does (place, settle), keeping its memory for the states and the samples
+ * when the new run fits in it - a study runs thousands of impacts, and a
+ * fresh 2 MB sample table is 500 page faults a run.  Nothing of the last
+ * run is kept: the result is the one a new workspace gives, bit for bit.
+ * When m, s and o are those of the last successful set-up (byte for byte),
+ * the placement and the settled state stand and nothing is redone (they do
+ * not depend on the pulse: a study of pulse values settles once).  On an
+ * error w can be set up again or freed, not run.
+ */
+tl_status tl_impact_setup(tl_impact *w, const tl_model *m, const tl_seat *s,
+			  const tl_impact_opts *o, tl_error *err);
+
 /* Start a run with sled acceleration accel(ctx, t) from the settled state. */
 tl_status tl_impact_start(tl_impact *w, tl_accel_fn accel, const void *ctx, tl_error *err);
 tl_status tl_impact_step(tl_impact *w, tl_error *err);
@@ -187,7 +208,17 @@ int tl_impact_finished(const tl_impact *w);
 double tl_impact_time(const tl_impact *w);
 tl_status tl_impact_run(tl_impact *w, tl_accel_fn accel, const void *ctx, tl_error *err);
 
-/* Output channels: data[sample * nchannels + channel], samples at k / rate. */
+/*
+ * Output channels: data[sample * nchannels + channel], samples at k / rate.
+ * With figures_only, the channels are those tl_metrics_compute reads (the
+ * T1, head and C1-T1 channels, the rotations, the upper-neck loads, the
+ * head-restraint force) and the energy closure error, in the order of the
+ * full table, each with the values the full table has, bit for bit (the
+ * samples then evaluate only the contacts on the head: the neck loads and
+ * the head-restraint force need no other); the seat's zone and cushion
+ * forces, the body rotations, the stick figure and the joint moments are
+ * left out.
+ */
 int tl_impact_nchannels(const tl_impact *w);
 const tl_channel *tl_impact_channel(const tl_impact *w, int c);
 int tl_impact_find_channel(const tl_impact *w, const char *name);

@@ -67,6 +67,8 @@ typedef struct kin {
 /* What the kernel reports beside Q and M (set foam_energy to get Ufoam). */
 typedef struct kout {
 	int foam_energy;                   /* in: 1 to compute the foam energy Ufoam */
+	int head_only;                     /* in: 1 for the contacts on the head only (the
+					      others' forces, energies, rates left out) */
 	double T, Vg, Vel;                 /* Vel: joints, hinges, backrest spring */
 	double Ufoam, Pfoam;               /* foam and support energy, J; its rate dU/dt, W */
 	double zoneF[TL_SEAT_MAX_ZONES], cushionF, hrF;
@@ -81,7 +83,8 @@ typedef struct kout {
  * t = 0 from y0; step advances one accepted step, not past t_limit; t and y
  * the current time and state; dense fills y (all states) and dy[n..2n-1]
  * (q'') at ts within the last step from the continuous extension; counts
- * copies the step, rejection and evaluation counts into info.
+ * copies the step, rejection and evaluation counts into info; set_hmax
+ * sets the largest step (the next steps' limit; reset keeps it).
  */
 typedef struct impact_method {
 	const char *name;
@@ -93,13 +96,18 @@ typedef struct impact_method {
 	const double *(*y)(const tl_impact *w);
 	void (*dense)(tl_impact *w, double ts, double *y, double *dy);
 	void (*counts)(const tl_impact *w, tl_impact_info *info);
+	void (*set_hmax)(tl_impact *w, double hmax);
 } impact_method;
 
 /* The row of method m, NULL when m is not a method (impact_ode.c). */
 const impact_method *impact_method_of(tl_ode_method m);
+/* The largest step of a run, s (impact_ode.c H_MAX). */
+double impact_hmax(void);
 
 struct tl_impact {
 	tl_impact_opts opt;
+	tl_model model;                    /* what the workspace was set up for (with seat, opt) */
+	int ready;                         /* 1: set up and settled (tl_impact_setup) */
 	tl_occupant occ;
 	tl_seat seat;
 	double g;
@@ -136,6 +144,7 @@ struct tl_impact {
 	double lw[TL_OCC_MAX_POINTS + 1];  /* friction states: implicit decay rate |v_t|/z0 */
 	int nstate;
 	double *mem;
+	size_t memcap;                     /* doubles at mem (tl_impact_setup reuses them) */
 	double *ysettled, *ybuf, *dybuf, *atol;
 	tl_accel_fn accel;
 	const void *actx;
@@ -185,9 +194,8 @@ tl_status impact_settle(tl_impact *w, double *y, tl_error *err);
 
 /* impact_out.c */
 void impact_build_channels(tl_impact *w);
-tl_status impact_sample(tl_impact *w, double t, const double *y, const double *ydot,
-			const double *ufoam, double *row, tl_error *err);
-void impact_store(tl_impact *w, double *row, int first);
+tl_status impact_output(tl_impact *w, double t, const double *y, const double *ydot,
+			const double *ufoam, int first, double *row, tl_error *err);
 tl_status impact_foam_energy(tl_impact *w, double t, const double *y, double *U, double *P,
 			     tl_error *err);
 

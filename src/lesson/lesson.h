@@ -62,6 +62,9 @@
 
 #define TL_LESSON_MAX_TASKS 32
 #define TL_LESSON_MAX_PROBLEMS 64
+/* @objective: at most this many per lesson, each at most TL_OBJECTIVE_MAX - 1 bytes */
+#define TL_LESSON_MAX_OBJECTIVES 8
+#define TL_OBJECTIVE_MAX 160
 /* Largest lesson file (bytes) */
 #define TL_LESSON_MAX_BYTES (1u << 20)
 
@@ -93,6 +96,9 @@ const char *tl_lesson_title(const tl_lesson *l);
 const char *tl_lesson_path(const tl_lesson *l);
 const char *tl_lesson_model_path(const tl_lesson *l);  /* the model file it uses */
 int tl_lesson_ntasks(const tl_lesson *l);
+/* The learning objectives (@objective), 0-based; NULL past the last. */
+int tl_lesson_nobjectives(const tl_lesson *l);
+const char *tl_lesson_objective(const tl_lesson *l, int i);
 int tl_lesson_task_nhints(const tl_lesson *l, int task);
 
 /* "T11.stiffness, T11.damping" (as written), or "" when anything may change. */
@@ -210,6 +216,8 @@ typedef struct tl_task_result {
 	double changed_from, changed_to;   /* its starting and present value, SI */
 	char feedback[TL_ERROR_MAX];       /* one line per condition ("f(2) = 3.21, goal = 3.5 ± 0.05") */
 	int tries;                         /* wrong tries so far (tl_lesson_attempt) */
+	int edits, budget;                 /* edits since the task's start; its @budget (0: none) */
+	int over_budget;                   /* the goals hold, but past the budget: state OPEN */
 	int hint;                          /* hint to show (0-based), -1 none */
 	/*
 	 * The task's @predict ("" without one): "predict first: QUESTION"
@@ -321,6 +329,8 @@ typedef struct tl_lesson_entry {
 	int number;                        /* leading digits of the file name, -1 if none */
 	char name[TL_NAME_MAX];            /* file name without .txt ("01-pendulum") */
 	char title[TL_TITLE_MAX];          /* its @lesson line ("" if unreadable) */
+	/* its @objective lines, each ending in '\n' ("" when none), read as the title is */
+	char objectives[TL_LESSON_MAX_OBJECTIVES * TL_OBJECTIVE_MAX];
 	char path[TL_PATH_MAX];
 } tl_lesson_entry;
 
