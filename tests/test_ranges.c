@@ -29,12 +29,12 @@ srcpath(const char *rel)
 }
 
 static void
-test_shipped(tl_ranges *rg, tl_seat *s, tl_model *m)
+test_shipped_file(tl_ranges *rg, tl_seat *s, tl_model *m, const char *ranges)
 {
 	tl_error err;
 
-	CHECK(tl_ranges_read(srcpath("data/ranges/paper-seat.ini"), rg, &err) == TL_OK,
-	      "shipped ranges read: %s", err.text);
+	CHECK(tl_ranges_read(srcpath(ranges), rg, &err) == TL_OK,
+	      "shipped ranges %s read: %s", ranges, err.text);
 	CHECK(rg->n >= 10, "a range for every uncertain value (%d)", rg->n);
 	for (int i = 0; i < rg->n; i++) {
 		const tl_range *r = &rg->r[i];
@@ -47,6 +47,12 @@ test_shipped(tl_ranges *rg, tl_seat *s, tl_model *m)
 		      "%s = %g lies in its documented range [%g, %g]", r->name, v, r->low, r->high);
 		CHECK(r->source[0] == '[', "range %s says its source label: %s", r->name, r->source);
 	}
+}
+
+static void
+test_shipped(tl_ranges *rg, tl_seat *s, tl_model *m)
+{
+	test_shipped_file(rg, s, m, "data/ranges/paper-seat.ini");
 }
 
 static const tl_range *
@@ -230,6 +236,25 @@ main(void)
 	test_set(rg, &s, m);
 	test_errors();
 	test_address(rg, &s, m);
+	/* the two-body seat and its ranges: every value in its range, and the
+	 * top of the base frame moves the upper frame's hinge with the zones */
+	if (tl_seat_read(srcpath("data/seats/paper-seat-2frame.ini"), &s, &err) != TL_OK) {
+		CHECK(0, "two-body seat: %s", err.text);
+	} else {
+		const tl_range *r;
+		test_shipped_file(rg, &s, m, "data/ranges/paper-seat-2frame.ini");
+		r = find(rg, "base_frame_top");
+		CHECK(r != NULL && r->nsections == 3, "base_frame_top: two zones and the hinge");
+		if (r != NULL && tl_range_set(r, &s, m, 0.085, &err) == TL_OK) {
+			CHECK(s.base_top == 0.085 && s.zone[0].s_max == 0.085 && s.zone[1].s_min == 0.085,
+			      "base_frame_top 0.085: hinge %g, sacral top %g, lower bottom %g",
+			      s.base_top, s.zone[0].s_max, s.zone[1].s_min);
+			CHECK(tl_seat_validate(&s, &err) == TL_OK, "the moved seat validates: %s",
+			      err.text);
+		} else {
+			CHECK(0, "base_frame_top set: %s", r ? err.text : "no range");
+		}
+	}
 	free(rg);
 	free(m);
 	return check_done("test_ranges");
