@@ -498,4 +498,13 @@ expect_screen "df/dk" "ASCII symbols in the C locale" 2
 keys q
 expect_screen "rc=0" "quit from the C locale"
 
+# a chain nothing holds (k = 0, no gravity): its roots are named a
+# mechanism in the mode table, as modes says it (issue 14 item 15)
+printf '[model]\nname = mech\ngravity = 0\n[segment a]\njoint = S2\nstiffness = 0\ndamping = 0\nlocked = no\nmass = 1\ninertia = 0.01\nlength = 0.3\nangle = 0\ncg_axial = 0.15\ncg_anterior = 0\n' >"$TMPD/mech.ini"
+start_pane 100 32
+start_app -m "$TMPD/mech.ini"
+expect_screen "mechanism" "a zero root is named a mechanism"
+keys q
+expect_screen "rc=0" "quit from the mechanism"
+
 finish

@@ -134,6 +134,10 @@ tui_view_modes(tui_app *app)
 					 app->model.seg[a->lin.joint_of_dof[w]].joint);
 			else if (md && md->kind == TL_ROOT_UNSTABLE)
 				snprintf(why, sizeof why, "the chain");
+			else if (md && md->kind == TL_ROOT_ZERO)
+				snprintf(why, sizeof why, "mechanism");   /* nothing holds it: k = 0 */
+			else if (md && md->kind == TL_ROOT_OVERDAMPED)
+				snprintf(why, sizeof why, "overdamped");
 			else if (md && app->have_targets && row->reason == TL_PAIR_BELOW_BAND)
 				snprintf(why, sizeof why, "below band");
 			else if (md && app->have_targets && row->reason == TL_PAIR_UNREPORTED &&
