@@ -35,7 +35,7 @@ src_libtorsolab_a_SOURCES = \
 	src/core/modal.c src/core/modal.h \
 	src/core/frf.c src/core/frf.h \
 	src/core/analysis.c src/core/analysis.h \
-	src/core/pulse.c src/core/pulse.h \
+	src/core/pulse.c src/core/pulse_read.c src/core/pulse.h src/core/pulse_int.h \
 	src/core/cfc.c src/core/cfc.h \
 	src/core/criteria.c src/core/criteria.h \
 	src/core/identify.c src/core/identify.h \
