@@ -1,7 +1,8 @@
 /*
  * sweep.h - what the parts of `torsolab sweep` share: its options and
- * defaults (cmd_sweep.c parses them and runs a study; sweep_files.c reads
- * finished study files: --merge, --analyse, --accept).  Private to src/cli.
+ * defaults (sweep_args.c parses them and builds the study; cmd_sweep.c runs
+ * it; sweep_files.c reads finished study files: --merge, --analyse,
+ * --accept).  Private to src/cli.
  */
 #ifndef TL_CLI_SWEEP_H
 #define TL_CLI_SWEEP_H
@@ -59,7 +60,10 @@ typedef struct sweep_args {
 	int design_given, n_given, jobs_given, base_given, levels_given, opt_given;
 } sweep_args;
 
-/* The files a study reads (cmd_sweep.c loads them). */
+/* The options of argv into *a (defaults first): 0, or an exit status after its message. */
+int sweep_parse_args(int argc, char **argv, sweep_args *a);
+
+/* The files a study reads (sweep_args.c loads them). */
 typedef struct sweep_inputs {
 	tl_model model;
 	tl_seat seat;
