@@ -38,7 +38,7 @@ src_libtorsolab_a_SOURCES = \
 	src/core/pulse.c src/core/pulse_read.c src/core/pulse.h src/core/pulse_int.h \
 	src/core/cfc.c src/core/cfc.h \
 	src/core/criteria.c src/core/criteria.h \
-	src/core/identify.c src/core/identify.h \
+	src/core/identify.c src/core/identify_answer.c src/core/identify.h src/core/identify_int.h \
 	src/core/idfront.c src/core/idfront.h \
 	src/core/idgeom.c src/core/idgeom.h \
 	src/core/seat.c src/core/seat.h \
