@@ -130,7 +130,7 @@ src_libtorsotui_a_SOURCES = \
 	src/tui/view_help.c \
 	src/tui/view_ident.c \
 	src/tui/view_impact.c \
-	src/tui/course.c src/tui/course.h \
+	src/tui/course.c src/tui/course_recover.c src/tui/course.h \
 	src/tui/actions_course.c \
 	src/tui/seatedit.c src/tui/seatedit.h \
 	src/tui/view_lesson.c \
