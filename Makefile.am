@@ -151,7 +151,7 @@ src_torsolab_SOURCES = \
 	src/cli/cmd_plot.c \
 	src/cli/cmd_keys.c \
 	src/cli/cmd_pulse.c \
-	src/cli/cmd_identify.c \
+	src/cli/cmd_identify.c src/cli/identify_report.c src/cli/identify_report.h \
 	src/cli/cmd_impact.c src/cli/cmd_compare.c src/cli/cmd_impact.h \
 	src/cli/cmd_sweep.c src/cli/sweep_args.c src/cli/sweep.h src/cli/sweep_files.c src/cli/sweep_optimise.c
 src_torsolab_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS)
