@@ -29,7 +29,7 @@ src_libtorsolab_a_SOURCES = \
 	src/core/ini.c src/core/ini.h \
 	src/core/params.c src/core/params.h \
 	src/core/datapath.c src/core/datapath.h \
-	src/core/model.c src/core/model.h \
+	src/core/model.c src/core/model_write.c src/core/model.h \
 	src/core/targets.c src/core/targets.h \
 	src/core/linear.c src/core/linear.h \
 	src/core/modal.c src/core/modal.h \
