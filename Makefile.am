@@ -119,6 +119,7 @@ src_libtorsotui_a_SOURCES = \
 	src/tui/ident.c src/tui/ident.h \
 	src/tui/rear.c src/tui/rear.h \
 	src/tui/sweep.c src/tui/sweep.h \
+	src/tui/actions_files.c \
 	src/tui/actions_sweep.c \
 	src/tui/view_sweep.c \
 	src/tui/results.c src/tui/results.h \
