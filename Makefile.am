@@ -96,7 +96,7 @@ src_libtorsoplot_a_SOURCES = \
 	src/plot/frontfig.c src/plot/frontfig.h \
 	src/plot/impactrun.c src/plot/impactrun.h \
 	src/plot/impactfig.c src/plot/impactfig.h \
-	src/plot/sweepfig.c src/plot/sweepfig.h
+	src/plot/sweepfig.c src/plot/sweepfig_map.c src/plot/sweepfig.h src/plot/sweepfig_int.h
 PLOT_LIBS = src/libtorsoplot.a $(CORE_LIBS)
 # the front ends: plots and lessons over core
 FRONT_LIBS = src/libtorsolesson.a $(PLOT_LIBS)
