@@ -68,6 +68,7 @@ src_libtorsolesson_a_CFLAGS = $(AM_CFLAGS) $(LAPACKE_CFLAGS) $(GSL_CFLAGS)
 src_libtorsolesson_a_SOURCES = \
 	src/lesson/expr.h src/lesson/expr_int.h \
 	src/lesson/expr_parse.c \
+	src/lesson/expr_define.c \
 	src/lesson/expr_params.c \
 	src/lesson/expr_eval.c \
 	src/lesson/expr_functions.c \

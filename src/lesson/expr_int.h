@@ -68,6 +68,14 @@ const tl_param *expr_gravity_param(void);
 /* The row of function name, or -1 (expr_functions.c). */
 int expr_find_function(const char *name);
 
+/* Identifiers (expr_parse.c): a letter or '_', then letters, digits, '_'. */
+int expr_is_ident_start(int c);
+int expr_is_ident_char(int c);
+/* 1 when w is a word of the grammar ("and", "within", ...), not a name. */
+int expr_is_reserved(const char *w);
+/* The index of the @let quantity name in p, or -1 (expr_parse.c). */
+int expr_find_let(const tl_expr_pool *p, const char *name);
+
 /* Shared by the evaluators (expr_eval.c). */
 /* A mode or target number: a whole number in 1..count, into 0-based *out. */
 tl_status expr_index_arg(double v, int count, const char *fname, const char *what, int *out,

@@ -3,7 +3,7 @@
  * grammar): recursive descent into a node pool, every name checked against
  * the model, the seat and the @let quantities defined before, with its
  * FILE:LINE; the depth of the text and of the tree bounded by
- * TL_EXPR_MAX_DEPTH.
+ * TL_EXPR_MAX_DEPTH (the @let and @vary definitions: expr_define.c).
  */
 #include "config.h"
 #include "expr_int.h"
@@ -76,14 +76,14 @@ skip_blanks(parser *ps)
 		ps->s++;
 }
 
-static int
-is_ident_start(int c)
+int
+expr_is_ident_start(int c)
 {
 	return isalpha((unsigned char)c) || c == '_';
 }
 
-static int
-is_ident_char(int c)
+int
+expr_is_ident_char(int c)
 {
 	return isalnum((unsigned char)c) || c == '_';
 }
@@ -95,9 +95,9 @@ peek_ident(const parser *ps, char *buf, size_t size)
 	const char *p = ps->s;
 	size_t n = 0;
 
-	if (!is_ident_start(*p))
+	if (!expr_is_ident_start(*p))
 		return 0;
-	while (is_ident_char(p[n]))
+	while (expr_is_ident_char(p[n]))
 		n++;
 	if (n >= size)
 		n = size - 1;
@@ -106,8 +106,8 @@ peek_ident(const parser *ps, char *buf, size_t size)
 	return n;
 }
 
-static int
-is_reserved(const char *w)
+int
+expr_is_reserved(const char *w)
 {
 	for (size_t i = 0; i < sizeof reserved / sizeof reserved[0]; i++)
 		if (strcmp(w, reserved[i]) == 0)
@@ -165,8 +165,8 @@ deepen(parser *ps, int id, int child)
 	return nd->depth > TL_EXPR_MAX_DEPTH ? too_deep(ps) : TL_OK;
 }
 
-static int
-find_let(const tl_expr_pool *p, const char *name)
+int
+expr_find_let(const tl_expr_pool *p, const char *name)
 {
 	for (int i = 0; i < p->nlet; i++)
 		if (strcmp(p->let[i].name, name) == 0)
@@ -421,7 +421,7 @@ parse_number(parser *ps, int *out)
 	double v = strtod(ps->s, &end);
 	int id;
 
-	if (is_ident_start(*end))
+	if (expr_is_ident_start(*end))
 		return syntax(ps, "a number is followed by a name (write 2*pi, not 2pi)");
 	id = new_node(ps->pool, N_NUM);
 	if (id < 0)
@@ -444,7 +444,7 @@ parse_seat_param(parser *ps, int *out)
 	if (peek_ident(ps, key, sizeof key) == 0)
 		return syntax(ps, "expected seat.KEY or seat.SECTION.KEY");
 	ps->s += strlen(key);
-	if (*ps->s == '.' && is_ident_start(ps->s[1])) {
+	if (*ps->s == '.' && expr_is_ident_start(ps->s[1])) {
 		ps->s++;
 		peek_ident(ps, key2, sizeof key2);
 		ps->s += strlen(key2);
@@ -524,7 +524,7 @@ parse_name(parser *ps, const char *name, int *out)
 	int id;
 
 	{
-		int k = find_let(ps->pool, name);
+		int k = expr_find_let(ps->pool, name);
 		if (k >= 0) {
 			id = new_node(ps->pool, N_LET);
 			if (id < 0)
@@ -590,7 +590,7 @@ parse_primary(parser *ps, int *out)
 	n = peek_ident(ps, name, sizeof name);
 	if (n == 0)
 		return syntax(ps, "expected a number, a name or '('");
-	if (is_reserved(name))
+	if (expr_is_reserved(name))
 		return syntax(ps, "expected a value");
 	ps->s += n;
 	if (*ps->s == '(') {
@@ -606,7 +606,7 @@ parse_primary(parser *ps, int *out)
 	if (strcmp(name, "seat") == 0 && *ps->s == '.' && ps->pool->seat != NULL &&
 	    tl_model_find_joint(ps->m, name) < 0 && tl_model_find_segment(ps->m, name) < 0)
 		return parse_seat_param(ps, out);
-	if (*ps->s == '.' && is_ident_start(ps->s[1]))
+	if (*ps->s == '.' && expr_is_ident_start(ps->s[1]))
 		return parse_model_param(ps, name, n, out);
 	return parse_name(ps, name, out);
 }
@@ -739,110 +739,5 @@ tl_expr_parse(tl_expr_pool *pool, const char *text, const tl_model *m, const cha
 	skip_blanks(&ps);
 	if (end)
 		*end = ps.s;
-	return TL_OK;
-}
-
-/* "WORD" with blanks after it at *s: moved past both; 0 when *s does not start so. */
-static int
-take_word(const char **s, const char *word)
-{
-	size_t n = strlen(word);
-
-	if (strncmp(*s, word, n) != 0 || !(((*s)[n] == ' ') || (*s)[n] == '\t'))
-		return 0;
-	*s += n;
-	while (**s == ' ' || **s == '\t')
-		(*s)++;
-	return 1;
-}
-
-tl_status
-tl_expr_add_vary(tl_expr_pool *pool, const char *text, const tl_model *m, const char *file,
-		 int line, const char **end, tl_error *err)
-{
-	struct tl_expr_vary v;
-	const char *s = text;
-	tl_status st;
-
-	if (pool->nvary == TL_EXPR_MAX_VARY)
-		return tl_error_at(err, TL_ERR_INVALID, file, line, "more than %d @vary values",
-				   TL_EXPR_MAX_VARY);
-	if ((st = tl_expr_parse(pool, s, m, file, line, &v.param, &s, err)) != TL_OK)
-		return st;
-	if (pool->node[v.param].kind != N_PARAM && pool->node[v.param].kind != N_SEATPARAM)
-		return tl_error_at(err, TL_ERR_SYNTAX, file, line,
-				   "@vary PARAM from LOW to HIGH: PARAM must be a parameter "
-				   "(JOINT.KEY, SEGMENT.KEY, gravity or seat.SECTION.KEY)");
-	for (int i = 0; i < pool->nvary; i++) {
-		const tl_expr_node *o = &pool->node[pool->vary[i].param];
-		const tl_expr_node *pn = &pool->node[v.param];
-
-		if (o->kind == pn->kind && o->seg == pn->seg && o->param == pn->param)
-			return tl_error_at(err, TL_ERR_INVALID, file, line,
-					   "@vary: that parameter is varied already");
-	}
-	if (!take_word(&s, "from"))
-		return tl_error_at(err, TL_ERR_SYNTAX, file, line, "@vary PARAM from LOW to HIGH");
-	if ((st = tl_expr_parse(pool, s, m, file, line, &v.low, &s, err)) != TL_OK)
-		return st;
-	if (!take_word(&s, "to"))
-		return tl_error_at(err, TL_ERR_SYNTAX, file, line, "@vary PARAM from LOW to HIGH");
-	if ((st = tl_expr_parse(pool, s, m, file, line, &v.high, &s, err)) != TL_OK)
-		return st;
-	pool->vary[pool->nvary++] = v;
-	if (end)
-		*end = s;
-	return TL_OK;
-}
-
-tl_status
-tl_expr_define(tl_expr_pool *pool, const char *name, int root, const tl_model *m,
-	       const char *file, int line, tl_error *err)
-{
-	const char *p = name;
-
-	if (!is_ident_start(*p))
-		return tl_error_at(err, TL_ERR_SYNTAX, file, line,
-				   "'%s' is not a name (letters, digits and _, not starting with "
-				   "a digit)", name);
-	for (; *p; p++)
-		if (!is_ident_char(*p))
-			return tl_error_at(err, TL_ERR_SYNTAX, file, line,
-					   "'%s' is not a name (letters, digits and _ only)", name);
-	if (strlen(name) >= TL_NAME_MAX)
-		return tl_error_at(err, TL_ERR_SYNTAX, file, line, "name '%s' is too long", name);
-	if (is_reserved(name) || expr_find_function(name) >= 0 || strcmp(name, "gravity") == 0 ||
-	    strcmp(name, "mass") == 0 || strcmp(name, "top") == 0)
-		return tl_error_at(err, TL_ERR_INVALID, file, line,
-				   "'%s' is a built-in name: choose another", name);
-	if (tl_model_find_joint(m, name) >= 0 || tl_model_find_segment(m, name) >= 0)
-		return tl_error_at(err, TL_ERR_INVALID, file, line,
-				   "'%s' is a joint or segment of the model: choose another name",
-				   name);
-	{
-		int k = find_let(pool, name);
-		if (k >= 0)
-			return tl_error_at(err, TL_ERR_INVALID, file, line,
-					   "quantity '%s' is already defined on line %d", name,
-					   pool->let[k].line);
-	}
-	if (pool->nlet == pool->letcap) {
-		int cap = pool->letcap ? 2 * pool->letcap : 16;
-		struct tl_expr_let *nl = realloc(pool->let, (size_t)cap * sizeof *nl);
-		tl_expr_memo *nm;
-		if (nl == NULL)
-			return tl_error_set(err, TL_ERR_NOMEM, "out of memory");
-		pool->let = nl;
-		nm = realloc(pool->memo, (size_t)cap * sizeof *nm);
-		if (nm == NULL)
-			return tl_error_set(err, TL_ERR_NOMEM, "out of memory");
-		pool->memo = nm;
-		pool->letcap = cap;
-	}
-	memset(&pool->memo[pool->nlet], 0, sizeof pool->memo[pool->nlet]);
-	snprintf(pool->let[pool->nlet].name, TL_NAME_MAX, "%s", name);
-	pool->let[pool->nlet].root = root;
-	pool->let[pool->nlet].line = line;
-	pool->nlet++;
 	return TL_OK;
 }
