@@ -54,7 +54,7 @@ src_libtorsolab_a_SOURCES = \
 	src/core/paper.c src/core/paper.h \
 	src/core/paramref.c src/core/paramref.h \
 	src/core/ranges.c src/core/ranges.h \
-	src/core/study.c src/core/study.h \
+	src/core/study.c src/core/study_estimate.c src/core/study.h \
 	src/core/optimise.c src/core/optimise.h
 
 CORE_LIBS = src/libtorsolab.a $(GSL_LIBS) $(LINALG_LIBS) $(LIBS)
