@@ -400,6 +400,11 @@ same_file(const char *a, const char *b)
 	return strcmp(ra, rb) == 0;
 }
 
+/*
+ * Long on purpose: one getopt case per option, then the checks across options
+ * and the command's steps (fit, --front, --geometry, report, -o) in the order
+ * they run.
+ */
 int
 cmd_identify(int argc, char **argv)
 {

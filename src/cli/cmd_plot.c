@@ -500,6 +500,10 @@ plot_sweep(const plot_opts *o)
 	return rc;
 }
 
+/*
+ * Long on purpose: one getopt case per option of the four figures, then the
+ * checks across options and the dispatch to each figure.
+ */
 int
 cmd_plot(int argc, char **argv)
 {

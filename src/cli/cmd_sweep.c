@@ -409,6 +409,10 @@ take_lines(worker *w, char **rows, long nruns, long *got)
  * Run the runs pending[0..npending-1] on nw workers; write the shard's rows
  * (order[0..norder-1], some already in rows[] from --resume) to fp in order.
  * Returns 0, TL_EXIT_INTERRUPTED, or an exit status after a message.
+ *
+ * Long on purpose: one poll loop over the workers' pipes with the reorder
+ * buffer, the progress line and the stop signal; then the reaping and the rows
+ * written.
  */
 static int
 run_all(const tl_study *s, const sweep_args *a, const sweep_inputs *in, const long *pending,

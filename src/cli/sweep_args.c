@@ -65,6 +65,10 @@ parse_long(const char *opt, const char *arg, long lo, long hi, long *out)
 	return 0;
 }
 
+/*
+ * Long on purpose: one getopt case per option of sweep (a table in code), then
+ * the checks across options.
+ */
 int
 sweep_parse_args(int argc, char **argv, sweep_args *a)
 {

@@ -37,6 +37,10 @@
 
 /* ---- merge ------------------------------------------------------------------------ */
 
+/*
+ * Long on purpose: the shards read and checked against the first, every run
+ * found once, then the merged file written in run order.
+ */
 int
 sweep_merge(const sweep_args *a, int nfiles, char **files)
 {
@@ -176,6 +180,11 @@ field_number(const char *s, double *v)
 	return s[0] && tl_parse_real(s, v) == 0 ? 0 : -1;
 }
 
+/*
+ * Long on purpose: the study read and checked, then its two reports in order
+ * (Sobol indices of a Saltelli design, SRCs of any design) over the same
+ * table.
+ */
 int
 sweep_analyse(const sweep_args *a)
 {
@@ -359,6 +368,10 @@ done:
  * --accept FILE: rejection ABC over a study of both torsos (paper.h's rule,
  * study.h's summary): the fraction accepted, each value's accepted
  * distribution beside its prior range, the bins, the closest runs.
+ *
+ * Long on purpose: a report in reading order: the study read and checked, the
+ * fraction accepted, each value's accepted distribution beside its prior, the
+ * bins, the closest runs.
  */
 int
 sweep_accept(const sweep_args *a)

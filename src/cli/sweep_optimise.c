@@ -275,6 +275,10 @@ print_report(const opt_ctx *c, const tl_opt_problem *p, const tl_opt_result *r)
 	}
 }
 
+/*
+ * Long on purpose: the search's problem set up from the options, run, and its
+ * file written (header, every run's row, the answer's line) in one pass.
+ */
 int
 sweep_optimise(const sweep_args *a)
 {

@@ -130,6 +130,10 @@ tl_ark_reset(tl_ark *a, double t0, const double *y0, double h0, tl_error *err)
 	return first_stage(a, err);
 }
 
+/*
+ * Long on purpose: one ARK step as the method states it: the stages, the error
+ * estimate filtered through the stiff part, accept or reject.
+ */
 tl_status
 tl_ark_step(tl_ark *a, double t_limit, tl_error *err)
 {

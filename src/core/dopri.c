@@ -117,6 +117,10 @@ combo(int n, double *out, const double *y, double h, const double *w, double *co
 	}
 }
 
+/*
+ * Long on purpose: one Dormand-Prince step as the method states it: the
+ * stages, the error norm, accept (with the dense output) or reject.
+ */
 tl_status
 tl_dopri_step(tl_dopri *d, double t_limit, tl_error *err)
 {

@@ -147,6 +147,10 @@ better_answer(const tl_id_result *a, const tl_id_result *b)
 	return a->cost < b->cost;
 }
 
+/*
+ * Long on purpose: the answer rule in its order: the best start, the distinct
+ * answers that reach the targets, the answer's analysis, its SVD diagnostics.
+ */
 tl_status
 tl_identify_conclude(tl_identify *w, tl_error *err)
 {

@@ -250,6 +250,10 @@ gsl_f(const gsl_vector *x, void *params, gsl_vector *f)
 	return GSL_SUCCESS;
 }
 
+/*
+ * Long on purpose: the GSL fit in its steps: the start mapped into the ranges,
+ * the solver's iterations, back to ln p with the sd, the answer's analysis.
+ */
 tl_status
 tl_geom_identify(const tl_model *m, const tl_targets *t, char free_joints[][TL_NAME_MAX],
 		 int nfree, const tl_geom_priors *pr, const tl_geom_opts *o, tl_geom_fit *fit,

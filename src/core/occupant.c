@@ -254,6 +254,10 @@ place_back(tl_occupant *o, tl_error *err)
 	return TL_OK;
 }
 
+/*
+ * Long on purpose: the placement in its order: the bodies, each limb in its
+ * parent's frame, the contact points, the cushion moulding.
+ */
 tl_status
 tl_occupant_place(const tl_model *m, double back_angle, double cushion_angle, tl_occupant *o,
 		  tl_error *err)

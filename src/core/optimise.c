@@ -327,6 +327,10 @@ done:
 	return converged;
 }
 
+/*
+ * Long on purpose: the starts and their Nelder-Mead rounds under one budget,
+ * then the answer's neighbourhood; the loop state is shared throughout.
+ */
 tl_status
 tl_optimise(const tl_opt_problem *p, tl_opt_result *r, tl_error *err)
 {

@@ -35,6 +35,10 @@ parse_number(const char *s, double *v)
 	return *end == '\0' ? 0 : -1;
 }
 
+/*
+ * Long on purpose: one pass over the lines: header and units, each row checked
+ * (finite, increasing time, count) with its line number.
+ */
 tl_status
 tl_pulse_parse_csv(const char *buf, size_t len, const char *filename, tl_pulse *p,
 		   tl_error *err)

@@ -155,6 +155,10 @@ static const tl_param range_params[] = {
 };
 #undef R
 
+/*
+ * Long on purpose: one pass over the file's sections, each key checked with
+ * its line as every name of a parameter is.
+ */
 tl_status
 tl_ranges_read(const char *path, tl_ranges *out, tl_error *err)
 {

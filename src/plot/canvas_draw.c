@@ -443,6 +443,10 @@ draw_zmap(tl_canvas *c, const plot_area *a, const tl_zmap *m)
 #define PLOT_MIN_ROWS 6     /* rows of plot area worth giving up labels for */
 #define TICK_LABEL_MAX 24
 
+/*
+ * Long on purpose: the row budget, the tick labels' width (iterated with an
+ * equal aspect) and the drawing in layers share one panel's geometry.
+ */
 static void
 draw_panel(tl_canvas *c, const tl_panel *p, int frame, int x0, int y0, int w, int h,
 	   int index)

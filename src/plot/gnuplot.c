@@ -310,6 +310,10 @@ write_hlabel_place(tl_strbuf *b, const tl_panel *p, const tl_marker *mk)
 	tl_strbuf_addf(b, " front tc rgb '#555555' font ',8'\n");
 }
 
+/*
+ * Long on purpose: one panel's gnuplot commands in the order gnuplot needs
+ * them: axes, ticks, margins, markers and labels, map, series.
+ */
 static void
 write_panel(tl_strbuf *b, const tl_figure *fig, int i, const int *base, const int *empty,
 	    int zblock, const char *name, int animated)

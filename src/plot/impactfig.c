@@ -183,6 +183,10 @@ nearest_frame(const tl_stick_run *r, double T)
 	return fabs(r->t[hi] - T) < fabs(r->t[lo] - T) ? hi : lo;
 }
 
+/*
+ * Long on purpose: one figure built in order: the frames picked, each run's
+ * bodies at each frame, the panels and their titles.
+ */
 tl_status
 tl_impact_stick_figure(const tl_stick_run *runs, int nruns, double dt, const char *title,
 		       tl_figure **out, tl_error *err)
@@ -393,6 +397,11 @@ tl_history_data_done(tl_history_data *d)
 	memset(d, 0, sizeof *d);
 }
 
+/*
+ * Long on purpose: two passes over one text (the header and a row count, then
+ * the rows) sharing its line table, column map and unit scales, each error
+ * naming its line.
+ */
 tl_status
 tl_history_read_csv(const char *path, const char *label, tl_history_data *d, tl_error *err)
 {

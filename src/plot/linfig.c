@@ -83,6 +83,10 @@ tl_shape_chain(const tl_linear *lin, const tl_damped_mode *md, double phase, dou
 	return s;
 }
 
+/*
+ * Long on purpose: one figure built in order: the common range over every mode
+ * and phase, then a panel per mode with its frames.
+ */
 tl_status
 tl_linfig_modes(const tl_analysis *a, const char *model_name, const int *modes, int nmodes,
 		double scale, int nframes, tl_figure **out, tl_error *err)
@@ -282,6 +286,11 @@ channel_value(const tl_frf_value *v, tl_excitation exc, int ch, int point)
 	}
 }
 
+/*
+ * Long on purpose: one figure built in order: the three panels (apparent mass,
+ * z and x transmissibility, each with its phase), their peaks, the shared
+ * legend.
+ */
 tl_status
 tl_linfig_frf(const tl_analysis *a, const char *model_name, const tl_linfig_frf_opts *o,
 	      tl_figure **out, tl_error *err)

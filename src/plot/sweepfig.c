@@ -383,6 +383,10 @@ fail:
 	return err->status;
 }
 
+/*
+ * Long on purpose: one figure built in order: the Saltelli rows, the bootstrap
+ * indices, ranked bars with their intervals, the axes.
+ */
 tl_status
 tl_sweepfig_tornado(const tl_sweep_table *t, const char *metric, int nboot, uint64_t seed,
 		    const char *title, tl_figure **out, tl_sobol_index *ixout, tl_error *err)

@@ -167,6 +167,10 @@ contour_segments(const tl_zmap *m, double level, double *sx, double *sy)
 	return n;
 }
 
+/*
+ * Long on purpose: one figure built in order: the grid of values, the cells,
+ * the paper's level as a contour, the optimum, the axes and legend.
+ */
 tl_status
 tl_sweepfig_map(const tl_sweep_table *t, const char *metric, const char *xvalue,
 		const char *yvalue, double level, const char *title, tl_figure **out,

@@ -28,6 +28,10 @@
 #define PAPER_W 7   /* the published model's frequency (Table 3): " %6.2f" */
 #define WIDE_DZETA_W 10
 
+/*
+ * Long on purpose: one table drawn row by row with its optional columns; each
+ * kind of row (mode, divergence, mechanism, unpaired) says its own reason.
+ */
 void
 tui_view_modes(tui_app *app)
 {
