@@ -91,7 +91,7 @@ LESSON_LIBS = src/libtorsolesson.a $(CORE_LIBS)
 noinst_LIBRARIES += src/libtorsoplot.a
 src_libtorsoplot_a_SOURCES = \
 	src/plot/figure.c src/plot/figure.h \
-	src/plot/canvas.c src/plot/canvas_draw.c src/plot/canvas.h src/plot/canvas_int.h \
+	src/plot/canvas.c src/plot/canvas_draw.c src/plot/canvas_lines.c src/plot/canvas.h src/plot/canvas_int.h \
 	src/plot/gnuplot.c src/plot/gnuplot_run.c src/plot/gnuplot.h src/plot/gnuplot_int.h \
 	src/plot/linfig.c src/plot/linfig.h \
 	src/plot/frontfig.c src/plot/frontfig.h \

@@ -1,11 +1,8 @@
 /*
- * canvas_draw.c - a figure drawn into the character grid (canvas.h): a panel's
- * plot area, clipped lines and marks, the layout of panels and legends, maps
- * (the grid itself and its primitives: canvas.c; shared: canvas_int.h).
- *
- * Lines are Bresenham lines (Bresenham 1965, IBM Syst. J. 4:25) on the dot
- * grid after Liang-Barsky clipping (Liang & Barsky 1984, ACM TOG 3:1) of the
- * segment to the plot area.
+ * canvas_draw.c - a figure drawn into the character grid (canvas.h): the
+ * layout of panels and legends, maps, a panel's titles, axes, ticks and
+ * markers (the grid and its primitives: canvas.c; lines and marks in a plot
+ * area: canvas_lines.c; shared: canvas_int.h).
  */
 #include "config.h"
 #include "canvas.h"
@@ -17,227 +14,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* ASCII glyph of each colour (the last: muted). */
-static const char ascii_glyph[TL_FIG_NCOLORS + 1] = { '*', 'o', '+', 'x', '#', '@', '%', '&', '.' };
-
-/*
- * Dash patterns in dots along the curve: on, off, on, off ... (0-terminated);
- * index = tl_series.dash.  A cell is 2 x 4 dots (braille) or 2 x 2 (blocks),
- * and a steep curve crosses a braille cell in 4 dots: the gaps are longer
- * than a cell on any slope, so the styles differ by the cells they light
- * (tests/test_plot_text.c test_dash_steep: on the rise of a pulse solid
- * lights every cell of its path, dashed and dash-dot about 70 %, dotted
- * about 30 %).  Shorter patterns (5/3, 1/2) blurred into the same cells.
- */
-static const int dash_pattern[4][5] = {
-	{ 1, 0, 0, 0, 0 },     /* solid */
-	{ 12, 8, 0, 0, 0 },    /* dashed */
-	{ 1, 8, 0, 0, 0 },     /* dotted */
-	{ 12, 5, 1, 5, 0 }     /* dash-dot */
-};
 
 /* Legend samples per dash (Unicode box drawing), three cells each. */
 static const char *const legend_sample[4] = { "───", "╌╌╌", "┄┄┄", "─·─" };
-
-/* ---- a panel's plot area ---- */
-
-typedef struct plot_area {
-	int col, row, width, height;   /* cells */
-	int W, H;                      /* dots */
-	double xlo, xhi, ylo, yhi;     /* in X = x or log10 x units */
-	int xlog, ylog;
-} plot_area;
-
-/* Continuous dot coordinates of a data point; 0, or -1 when it cannot be drawn. */
-static int
-to_dots(const plot_area *a, double x, double y, double *fu, double *fv)
-{
-	if (!isfinite(x) || !isfinite(y))
-		return -1;
-	if (a->xlog) {
-		if (!(x > 0))
-			return -1;
-		x = log10(x);
-	}
-	if (a->ylog) {
-		if (!(y > 0))
-			return -1;
-		y = log10(y);
-	}
-	*fu = (x - a->xlo) / (a->xhi - a->xlo) * (a->W - 1);
-	*fv = (a->yhi - y) / (a->yhi - a->ylo) * (a->H - 1);
-	return 0;
-}
-
-/* Liang-Barsky: clip the segment to [0, W-1] x [0, H-1]; 0 if something is left. */
-static int
-clip_segment(const plot_area *a, double *u0, double *v0, double *u1, double *v1)
-{
-	double t0 = 0, t1 = 1;
-	double du = *u1 - *u0, dv = *v1 - *v0;
-	double p[4] = { -du, du, -dv, dv };
-	double q[4] = { *u0, (a->W - 1) - *u0, *v0, (a->H - 1) - *v0 };
-
-	for (int i = 0; i < 4; i++) {
-		if (p[i] == 0) {
-			if (q[i] < 0)
-				return -1;
-			continue;
-		}
-		double r = q[i] / p[i];
-		if (p[i] < 0) {
-			if (r > t1)
-				return -1;
-			if (r > t0)
-				t0 = r;
-		} else {
-			if (r < t0)
-				return -1;
-			if (r < t1)
-				t1 = r;
-		}
-	}
-	*u1 = *u0 + t1 * du;
-	*v1 = *v0 + t1 * dv;
-	*u0 = *u0 + t0 * du;
-	*v0 = *v0 + t0 * dv;
-	return 0;
-}
-
-typedef struct pen {
-	int attr;
-	char glyph;
-	const int *pattern;    /* on/off lengths, 0-terminated */
-	int seg, left;         /* current pattern segment and dots left in it */
-} pen;
-
-static void
-pen_init(pen *p, int attr, char glyph, int dash, tl_text_mode mode)
-{
-	p->attr = attr;
-	p->glyph = glyph;
-	/* one dot per cell in ASCII: gaps would break the curve, glyphs tell series apart */
-	p->pattern = dash_pattern[mode == TL_TEXT_ASCII ? 0 : (dash & 3)];
-	p->seg = 0;
-	p->left = p->pattern[0];
-}
-
-/* Whether the pen draws its next dot (and advance the pattern). */
-static int
-pen_step(pen *p)
-{
-	int on = (p->seg % 2) == 0;
-
-	if (p->pattern[1] == 0)
-		return 1;
-	if (--p->left <= 0) {
-		p->seg++;
-		if (p->pattern[p->seg] == 0)
-			p->seg = 0;
-		p->left = p->pattern[p->seg];
-	}
-	return on;
-}
-
-static void
-dot_in_area(tl_canvas *c, const plot_area *a, int u, int v, pen *p, int force)
-{
-	if (u < 0 || v < 0 || u >= a->W || v >= a->H)
-		return;
-	if (force || pen_step(p))
-		canvas_put_dot(c, a->col * c->dx + u, a->row * c->dy + v, p->attr, p->glyph);
-}
-
-/* A Bresenham line between continuous dot coordinates (already clipped). */
-static void
-dot_line(tl_canvas *c, const plot_area *a, double fu0, double fv0, double fu1, double fv1,
-	 pen *p, int skip_first)
-{
-	int u0 = (int)lround(fu0), v0 = (int)lround(fv0);
-	int u1 = (int)lround(fu1), v1 = (int)lround(fv1);
-	int du = abs(u1 - u0), dv = -abs(v1 - v0);
-	int su = u0 < u1 ? 1 : -1, sv = v0 < v1 ? 1 : -1;
-	int e = du + dv;
-	int first = 1;
-
-	for (;;) {
-		if (!(first && skip_first))
-			dot_in_area(c, a, u0, v0, p, 0);
-		first = 0;
-		if (u0 == u1 && v0 == v1)
-			break;
-		int e2 = 2 * e;
-		if (e2 >= dv) {
-			e += dv;
-			u0 += su;
-		}
-		if (e2 <= du) {
-			e += du;
-			v0 += sv;
-		}
-	}
-}
-
-/* A point mark: one glyph in ASCII, a 2 x 2 dot square otherwise. */
-static void
-point_mark(tl_canvas *c, const plot_area *a, double fu, double fv, pen *p)
-{
-	int u = (int)lround(fu), v = (int)lround(fv);
-
-	if (u < 0 || v < 0 || u >= a->W || v >= a->H)
-		return;
-	dot_in_area(c, a, u, v, p, 1);
-	if (c->mode != TL_TEXT_ASCII) {
-		dot_in_area(c, a, u + 1 < a->W ? u + 1 : u - 1, v, p, 1);
-		dot_in_area(c, a, u, v + 1 < a->H ? v + 1 : v - 1, p, 1);
-		dot_in_area(c, a, u + 1 < a->W ? u + 1 : u - 1, v + 1 < a->H ? v + 1 : v - 1, p,
-			    1);
-	}
-}
-
-static void
-draw_series(tl_canvas *c, const plot_area *a, const tl_series *s, int frame)
-{
-	int f = s->nframes > 1 ? frame : 0;
-	const double *x = s->x + (size_t)f * (size_t)s->n;
-	const double *y = s->y + (size_t)f * (size_t)s->n;
-	int color = s->color >= 0 && s->color <= TL_COLOR_MUTED ? s->color : 0;
-	int have_prev = 0, drew = 0;   /* drew: the previous segment ended at (pu, pv) */
-	double pu = 0, pv = 0;
-	pen p;
-
-	pen_init(&p, TL_ATTR_SERIES + color, ascii_glyph[color], s->dash, c->mode);
-	for (int i = 0; i < s->n; i++) {
-		double fu, fv, nu, nv;
-		if (to_dots(a, x[i], y[i], &fu, &fv) != 0) {
-			have_prev = drew = 0;
-			continue;
-		}
-		if (s->style != TL_STYLE_POINTS) {
-			if (have_prev) {
-				double u0 = pu, v0 = pv, u1 = fu, v1 = fv;
-				int clipped;
-				if (clip_segment(a, &u0, &v0, &u1, &v1) == 0) {
-					/* the joint dot was drawn by the previous segment */
-					dot_line(c, a, u0, v0, u1, v1, &p, drew && u0 == pu && v0 == pv);
-					clipped = u1 != fu || v1 != fv;
-					drew = !clipped;
-				} else {
-					drew = 0;
-				}
-			} else if (i + 1 >= s->n || to_dots(a, x[i + 1], y[i + 1], &nu, &nv) != 0) {
-				/* an isolated point of a line series still shows */
-				if (fu >= 0 && fv >= 0 && fu <= a->W - 1 && fv <= a->H - 1)
-					dot_in_area(c, a, (int)lround(fu), (int)lround(fv), &p, 1);
-			}
-		}
-		if (s->style != TL_STYLE_LINES)
-			point_mark(c, a, fu, fv, &p);
-		pu = fu;
-		pv = fv;
-		have_prev = 1;
-	}
-}
 
 /* ---- layout ---- */
 
@@ -316,7 +95,7 @@ draw_legend(tl_canvas *c, const tl_panel *p, int col, int row, int maxw)
 		if (x + 4 > col + maxw)
 			break;
 		if (c->mode == TL_TEXT_ASCII) {
-			char g[4] = { ascii_glyph[color], ascii_glyph[color], ascii_glyph[color], 0 };
+			char g[4] = { canvas_ascii_glyph[color], canvas_ascii_glyph[color], canvas_ascii_glyph[color], 0 };
 			canvas_put_text(c, x, row, g, attr, 3);
 		} else if (s->style == TL_STYLE_POINTS) {
 			canvas_put_text(c, x, row, " \xe2\x80\xa2 ", attr, 3);   /* U+2022 bullet */
@@ -428,7 +207,7 @@ draw_zmap(tl_canvas *c, const plot_area *a, const tl_zmap *m)
 	for (int q = 0; q < m->n; q++) {
 		double fu, fv;
 		int k = tl_zmap_level(m, m->z[q]);
-		if (k < 0 || to_dots(a, m->x[q], m->y[q], &fu, &fv) != 0)
+		if (k < 0 || canvas_to_dots(a, m->x[q], m->y[q], &fu, &fv) != 0)
 			continue;
 		int u = (int)lround(fu), v = (int)lround(fv);
 		if (u < 0 || v < 0 || u >= a->W || v >= a->H)
@@ -444,19 +223,228 @@ draw_zmap(tl_canvas *c, const plot_area *a, const tl_zmap *m)
 #define TICK_LABEL_MAX 24
 
 /*
- * Long on purpose: the row budget, the tick labels' width (iterated with an
- * equal aspect) and the drawing in layers share one panel's geometry.
+ * The plot area's columns and ranges (a: row and height set) and the y tick
+ * labels: their count, or -1 when the plot has no room.  *ylw: their width.
+ */
+static int
+fit_y_labels(plot_area *a, const tl_panel *p, int x0, int w, int *ylw, double *yt,
+	     char ylab[][TICK_LABEL_MAX], double *ystep)
+{
+	int nyt = 0;
+
+	double rx0, rx1, ry0, ry1;
+	tl_panel_range(p, 0, -1, &rx0, &rx1);
+	tl_panel_range(p, 1, -1, &ry0, &ry1);
+	if (a->xlog) {
+		rx0 = log10(rx0);
+		rx1 = log10(rx1);
+	}
+	if (a->ylog) {
+		ry0 = log10(ry0);
+		ry1 = log10(ry1);
+	}
+	/*
+	 * The y tick labels set the plot width, and on an equal-aspect
+	 * panel the width sets the y range and so the labels: iterate
+	 * until the label width settles (two or three passes).
+	 */
+	for (int pass = 0; pass < 4; pass++) {
+		int target = a->height / 3 < 2 ? 2 : a->height / 3 > 10 ? 10 : a->height / 3;
+		int neww = 0;
+		a->col = x0 + (*ylw) + 1;
+		a->width = w - (*ylw) - 2;   /* one column of right margin for the last x label */
+		if (a->width < 4)
+			return -1;
+		a->xlo = rx0;
+		a->xhi = rx1;
+		a->ylo = ry0;
+		a->yhi = ry1;
+		if (p->equal_aspect && !a->xlog && !a->ylog)
+			equal_aspect(a);
+		nyt = tl_axis_ticks(a->ylog ? pow(10, a->ylo) : a->ylo,
+				    a->ylog ? pow(10, a->yhi) : a->yhi, a->ylog, target, yt,
+				    MAX_TICKS, ystep);
+		for (int i = 0; i < nyt; i++) {
+			tl_axis_tick_label(yt[i], *ystep, a->ylog, ylab[i], TICK_LABEL_MAX);
+			if ((int)strlen(ylab[i]) > neww)
+				neww = (int)strlen(ylab[i]);
+		}
+		if (neww <= (*ylw) && (pass > 0 || neww == (*ylw)))
+			break;
+		(*ylw) = neww;
+	}
+	if ((*ylw) > a->col - 1 - x0)
+		(*ylw) = a->col - 1 - x0;   /* labels never reach into the next panel */
+	for (int i = 0; i < nyt; i++)
+		ylab[i][(*ylw) < TICK_LABEL_MAX ? (*ylw) : TICK_LABEL_MAX - 1] = '\0';
+	return nyt;
+}
+
+/* The marker lines (weak: series draw over them), and their labels above the plot. */
+static void
+draw_markers(tl_canvas *c, const plot_area *a, const tl_panel *p, int has_mlabel, int x0)
+{
+	const int unicode = c->mode != TL_TEXT_ASCII;
+
+	for (int k = 0; k < p->nmarkers; k++) {
+		const tl_marker *mk = &p->marker[k];
+		double fu, fv;
+		if (mk->vertical) {
+			if (canvas_to_dots(a, mk->value, a->ylog ? pow(10, a->ylo) : a->ylo, &fu, &fv) != 0)
+				continue;
+			int u = (int)lround(fu);
+			if (u < 0 || u >= a->W)
+				continue;
+			int col = a->col + u / c->dx;
+			for (int r = a->row; r < a->row + a->height; r++)
+				canvas_put_weak(c, col, r, unicode ? 0x2502 : '|', TL_ATTR_MARKER);
+			if (has_mlabel && mk->label[0]) {
+				int n = canvas_text_cells(mk->label);
+				int start = col - n / 2;
+				int free_run = 1;
+				if (start < a->col)
+					start = a->col;
+				if (start + n > a->col + a->width)
+					start = a->col + a->width - n;
+				for (int i = start - 1; i <= start + n; i++) {
+					int attr;
+					const char *s = tl_canvas_cell(c, i, a->row - 1, &attr);
+					if (s[0] && strcmp(s, " ") != 0)
+						free_run = 0;
+				}
+				if (free_run && start >= x0)
+					canvas_put_text(c, start, a->row - 1, mk->label, TL_ATTR_MARKER, n);
+			}
+		} else {
+			if (canvas_to_dots(a, a->xlog ? pow(10, a->xlo) : a->xlo, mk->value, &fu, &fv) != 0)
+				continue;
+			int v = (int)lround(fv);
+			if (v < 0 || v >= a->H)
+				continue;
+			int r = a->row + v / c->dy;
+			for (int col = a->col; col < a->col + a->width; col++)
+				canvas_put_weak(c, col, r, unicode ? 0x2500 : '-', TL_ATTR_MARKER);
+		}
+	}
+}
+
+/* The axis lines and the y ticks with their labels (ylw wide). */
+static void
+draw_y_axis(tl_canvas *c, const plot_area *a, int nyt, const double *yt,
+	    char ylab[][TICK_LABEL_MAX], int ylw)
+{
+	const int unicode = c->mode != TL_TEXT_ASCII;
+
+	for (int r = a->row; r < a->row + a->height; r++)
+		canvas_put_char(c, a->col - 1, r, unicode ? 0x2502 : '|', TL_ATTR_AXIS);
+	for (int col = a->col; col < a->col + a->width; col++)
+		canvas_put_char(c, col, a->row + a->height, unicode ? 0x2500 : '-', TL_ATTR_AXIS);
+	canvas_put_char(c, a->col - 1, a->row + a->height, unicode ? 0x2514 : '+', TL_ATTR_AXIS);
+	{
+		int last_row = -1;
+		for (int i = 0; i < nyt; i++) {
+			double fu, fv;
+			double yv = a->ylog ? yt[i] : yt[i];
+			if (canvas_to_dots(a, a->xlog ? pow(10, a->xlo) : a->xlo, yv, &fu, &fv) != 0)
+				continue;
+			int v = (int)lround(fv);
+			if (v < 0 || v >= a->H)
+				continue;
+			int r = a->row + v / c->dy;
+			if (r == last_row)
+				continue;
+			last_row = r;
+			canvas_put_char(c, a->col - 1, r, unicode ? 0x2524 : '+', TL_ATTR_AXIS);
+			canvas_put_text(c, a->col - 1 - (int)strlen(ylab[i]), r, ylab[i], TL_ATTR_LABEL,
+				 ylw);
+		}
+	}
+}
+
+/* The x ticks and their labels under the axis, left to right without overlap. */
+static void
+draw_x_ticks(tl_canvas *c, const plot_area *a, int x0, int w)
+{
+	const int unicode = c->mode != TL_TEXT_ASCII;
+	char xlab[MAX_TICKS][TICK_LABEL_MAX];
+	double xt[MAX_TICKS], xstep;
+	int nxt;
+
+	int target = a->width / 9 < 2 ? 2 : a->width / 9;
+	int next_free = x0;
+	double lo = a->xlog ? pow(10, a->xlo) : a->xlo, hi = a->xlog ? pow(10, a->xhi) : a->xhi;
+	nxt = tl_axis_ticks(lo, hi, a->xlog, target, xt, MAX_TICKS, &xstep);
+	for (int i = 0; i < nxt; i++) {
+		double fu, fv;
+		if (canvas_to_dots(a, xt[i], a->ylog ? pow(10, a->ylo) : a->ylo, &fu, &fv) != 0)
+			continue;
+		int u = (int)lround(fu);
+		if (u < 0 || u >= a->W)
+			continue;
+		int col = a->col + u / c->dx;
+		tl_axis_tick_label(xt[i], xstep, a->xlog, xlab[i], TICK_LABEL_MAX);
+		int n = (int)strlen(xlab[i]);
+		int start = col - (n - 1) / 2;
+		if (start + n > x0 + w)
+			start = x0 + w - n;
+		if (start < next_free)
+			continue;
+		canvas_put_char(c, col, a->row + a->height, unicode ? 0x252C : '+', TL_ATTR_AXIS);
+		canvas_put_text(c, start, a->row + a->height + 1, xlab[i], TL_ATTR_LABEL, n);
+		next_free = start + n + 1;
+	}
+}
+
+/* The x title under the tick labels, or (merged) at the right end of their row. */
+static void
+draw_x_title(tl_canvas *c, const plot_area *a, int x0, int w, const char *xtitle,
+	     int xtitle_merged)
+{
+	if (xtitle[0] && !xtitle_merged) {
+		canvas_put_centred(c, a->col, a->row + a->height + 2, a->width, xtitle, TL_ATTR_LABEL);
+	} else if (xtitle_merged) {
+		/* at the right end of the tick-label row, if those cells are free */
+		int n = canvas_text_cells(xtitle), start = x0 + w - 1 - n, free_run = 1;
+		for (int i = start - 1; i < x0 + w - 1 && start >= a->col; i++)
+			if (strcmp(tl_canvas_cell(c, i, a->row + a->height + 1, NULL), " ") != 0)
+				free_run = 0;
+		if (free_run && start >= a->col)
+			canvas_put_text(c, start, a->row + a->height + 1, xtitle, TL_ATTR_LABEL, n);
+	}
+}
+
+/* Panel index drawn: its plot area, for tl_canvas_area_of and tl_canvas_map. */
+static void
+record_area(tl_canvas *c, const plot_area *a, int index)
+{
+	c->drawn[index] = 1;
+	c->area[index].col = a->col;
+	c->area[index].row = a->row;
+	c->area[index].width = a->width;
+	c->area[index].height = a->height;
+	c->area[index].dots_x = c->dx;
+	c->area[index].dots_y = c->dy;
+	c->area[index].xlog = a->xlog;
+	c->area[index].ylog = a->ylog;
+	c->area[index].xlo = a->xlog ? pow(10, a->xlo) : a->xlo;
+	c->area[index].xhi = a->xlog ? pow(10, a->xhi) : a->xhi;
+	c->area[index].ylo = a->ylog ? pow(10, a->ylo) : a->ylo;
+	c->area[index].yhi = a->ylog ? pow(10, a->yhi) : a->yhi;
+}
+
+/*
+ * One panel into [x0, x0 + w) x [y0, y0 + h): the row budget (its titles,
+ * legend, marker labels and map key), then the plot area's layers.
  */
 static void
 draw_panel(tl_canvas *c, const tl_panel *p, int frame, int x0, int y0, int w, int h,
 	   int index)
 {
-	const int unicode = c->mode != TL_TEXT_ASCII;
 	char ytitle[2 * TL_FIG_TEXT_MAX + 4], xtitle[2 * TL_FIG_TEXT_MAX + 4];
-	char ylab[MAX_TICKS][TICK_LABEL_MAX], xlab[MAX_TICKS][TICK_LABEL_MAX];
-	double yt[MAX_TICKS], xt[MAX_TICKS], ystep, xstep;
+	char ylab[MAX_TICKS][TICK_LABEL_MAX];
+	double yt[MAX_TICKS], ystep;
 	int row = y0, bottom = y0 + h;   /* rows [row, bottom) still free */
-	int lw = legend_width(p), ytw, nyt, nxt, ylw = 0, has_mlabel = 0, xtitle_merged = 0;
+	int lw = legend_width(p), ytw, nyt, ylw = 0, has_mlabel = 0, xtitle_merged = 0;
 	int zrows = 0;
 	char zkey[ZKEY_ROWS][ZKEY_MAX];
 	plot_area a;
@@ -531,53 +519,8 @@ draw_panel(tl_canvas *c, const tl_panel *p, int frame, int x0, int y0, int w, in
 	a.ylog = p->y.log;
 	if (a.height < 2)
 		return;
-	{
-		double rx0, rx1, ry0, ry1;
-		tl_panel_range(p, 0, -1, &rx0, &rx1);
-		tl_panel_range(p, 1, -1, &ry0, &ry1);
-		if (a.xlog) {
-			rx0 = log10(rx0);
-			rx1 = log10(rx1);
-		}
-		if (a.ylog) {
-			ry0 = log10(ry0);
-			ry1 = log10(ry1);
-		}
-		/*
-		 * The y tick labels set the plot width, and on an equal-aspect
-		 * panel the width sets the y range and so the labels: iterate
-		 * until the label width settles (two or three passes).
-		 */
-		for (int pass = 0; pass < 4; pass++) {
-			int target = a.height / 3 < 2 ? 2 : a.height / 3 > 10 ? 10 : a.height / 3;
-			int neww = 0;
-			a.col = x0 + ylw + 1;
-			a.width = w - ylw - 2;   /* one column of right margin for the last x label */
-			if (a.width < 4)
-				return;
-			a.xlo = rx0;
-			a.xhi = rx1;
-			a.ylo = ry0;
-			a.yhi = ry1;
-			if (p->equal_aspect && !a.xlog && !a.ylog)
-				equal_aspect(&a);
-			nyt = tl_axis_ticks(a.ylog ? pow(10, a.ylo) : a.ylo,
-					    a.ylog ? pow(10, a.yhi) : a.yhi, a.ylog, target, yt,
-					    MAX_TICKS, &ystep);
-			for (int i = 0; i < nyt; i++) {
-				tl_axis_tick_label(yt[i], ystep, a.ylog, ylab[i], TICK_LABEL_MAX);
-				if ((int)strlen(ylab[i]) > neww)
-					neww = (int)strlen(ylab[i]);
-			}
-			if (neww <= ylw && (pass > 0 || neww == ylw))
-				break;
-			ylw = neww;
-		}
-		if (ylw > a.col - 1 - x0)
-			ylw = a.col - 1 - x0;   /* labels never reach into the next panel */
-		for (int i = 0; i < nyt; i++)
-			ylab[i][ylw < TICK_LABEL_MAX ? ylw : TICK_LABEL_MAX - 1] = '\0';
-	}
+	if ((nyt = fit_y_labels(&a, p, x0, w, &ylw, yt, ylab, &ystep)) < 0)
+		return;
 	a.W = a.width * c->dx;
 	a.H = a.height * c->dy;
 
@@ -585,125 +528,16 @@ draw_panel(tl_canvas *c, const tl_panel *p, int frame, int x0, int y0, int w, in
 	if (p->zmap)
 		draw_zmap(c, &a, p->zmap);
 	/* marker lines (weak: series draw over them) */
-	for (int k = 0; k < p->nmarkers; k++) {
-		const tl_marker *mk = &p->marker[k];
-		double fu, fv;
-		if (mk->vertical) {
-			if (to_dots(&a, mk->value, a.ylog ? pow(10, a.ylo) : a.ylo, &fu, &fv) != 0)
-				continue;
-			int u = (int)lround(fu);
-			if (u < 0 || u >= a.W)
-				continue;
-			int col = a.col + u / c->dx;
-			for (int r = a.row; r < a.row + a.height; r++)
-				canvas_put_weak(c, col, r, unicode ? 0x2502 : '|', TL_ATTR_MARKER);
-			if (has_mlabel && mk->label[0]) {
-				int n = canvas_text_cells(mk->label);
-				int start = col - n / 2;
-				int free_run = 1;
-				if (start < a.col)
-					start = a.col;
-				if (start + n > a.col + a.width)
-					start = a.col + a.width - n;
-				for (int i = start - 1; i <= start + n; i++) {
-					int attr;
-					const char *s = tl_canvas_cell(c, i, a.row - 1, &attr);
-					if (s[0] && strcmp(s, " ") != 0)
-						free_run = 0;
-				}
-				if (free_run && start >= x0)
-					canvas_put_text(c, start, a.row - 1, mk->label, TL_ATTR_MARKER, n);
-			}
-		} else {
-			if (to_dots(&a, a.xlog ? pow(10, a.xlo) : a.xlo, mk->value, &fu, &fv) != 0)
-				continue;
-			int v = (int)lround(fv);
-			if (v < 0 || v >= a.H)
-				continue;
-			int r = a.row + v / c->dy;
-			for (int col = a.col; col < a.col + a.width; col++)
-				canvas_put_weak(c, col, r, unicode ? 0x2500 : '-', TL_ATTR_MARKER);
-		}
-	}
+	draw_markers(c, &a, p, has_mlabel, x0);
 
 	for (int k = 0; k < p->nseries; k++)
-		draw_series(c, &a, &p->series[k], frame);
+		canvas_draw_series(c, &a, &p->series[k], frame);
 
 	/* axes */
-	for (int r = a.row; r < a.row + a.height; r++)
-		canvas_put_char(c, a.col - 1, r, unicode ? 0x2502 : '|', TL_ATTR_AXIS);
-	for (int col = a.col; col < a.col + a.width; col++)
-		canvas_put_char(c, col, a.row + a.height, unicode ? 0x2500 : '-', TL_ATTR_AXIS);
-	canvas_put_char(c, a.col - 1, a.row + a.height, unicode ? 0x2514 : '+', TL_ATTR_AXIS);
-	{
-		int last_row = -1;
-		for (int i = 0; i < nyt; i++) {
-			double fu, fv;
-			double yv = a.ylog ? yt[i] : yt[i];
-			if (to_dots(&a, a.xlog ? pow(10, a.xlo) : a.xlo, yv, &fu, &fv) != 0)
-				continue;
-			int v = (int)lround(fv);
-			if (v < 0 || v >= a.H)
-				continue;
-			int r = a.row + v / c->dy;
-			if (r == last_row)
-				continue;
-			last_row = r;
-			canvas_put_char(c, a.col - 1, r, unicode ? 0x2524 : '+', TL_ATTR_AXIS);
-			canvas_put_text(c, a.col - 1 - (int)strlen(ylab[i]), r, ylab[i], TL_ATTR_LABEL,
-				 ylw);
-		}
-	}
-	{
-		int target = a.width / 9 < 2 ? 2 : a.width / 9;
-		int next_free = x0;
-		double lo = a.xlog ? pow(10, a.xlo) : a.xlo, hi = a.xlog ? pow(10, a.xhi) : a.xhi;
-		nxt = tl_axis_ticks(lo, hi, a.xlog, target, xt, MAX_TICKS, &xstep);
-		for (int i = 0; i < nxt; i++) {
-			double fu, fv;
-			if (to_dots(&a, xt[i], a.ylog ? pow(10, a.ylo) : a.ylo, &fu, &fv) != 0)
-				continue;
-			int u = (int)lround(fu);
-			if (u < 0 || u >= a.W)
-				continue;
-			int col = a.col + u / c->dx;
-			tl_axis_tick_label(xt[i], xstep, a.xlog, xlab[i], TICK_LABEL_MAX);
-			int n = (int)strlen(xlab[i]);
-			int start = col - (n - 1) / 2;
-			if (start + n > x0 + w)
-				start = x0 + w - n;
-			if (start < next_free)
-				continue;
-			canvas_put_char(c, col, a.row + a.height, unicode ? 0x252C : '+', TL_ATTR_AXIS);
-			canvas_put_text(c, start, a.row + a.height + 1, xlab[i], TL_ATTR_LABEL, n);
-			next_free = start + n + 1;
-		}
-	}
-	if (xtitle[0] && !xtitle_merged) {
-		canvas_put_centred(c, a.col, a.row + a.height + 2, a.width, xtitle, TL_ATTR_LABEL);
-	} else if (xtitle_merged) {
-		/* at the right end of the tick-label row, if those cells are free */
-		int n = canvas_text_cells(xtitle), start = x0 + w - 1 - n, free_run = 1;
-		for (int i = start - 1; i < x0 + w - 1 && start >= a.col; i++)
-			if (strcmp(tl_canvas_cell(c, i, a.row + a.height + 1, NULL), " ") != 0)
-				free_run = 0;
-		if (free_run && start >= a.col)
-			canvas_put_text(c, start, a.row + a.height + 1, xtitle, TL_ATTR_LABEL, n);
-	}
-
-	c->drawn[index] = 1;
-	c->area[index].col = a.col;
-	c->area[index].row = a.row;
-	c->area[index].width = a.width;
-	c->area[index].height = a.height;
-	c->area[index].dots_x = c->dx;
-	c->area[index].dots_y = c->dy;
-	c->area[index].xlog = a.xlog;
-	c->area[index].ylog = a.ylog;
-	c->area[index].xlo = a.xlog ? pow(10, a.xlo) : a.xlo;
-	c->area[index].xhi = a.xlog ? pow(10, a.xhi) : a.xhi;
-	c->area[index].ylo = a.ylog ? pow(10, a.ylo) : a.ylo;
-	c->area[index].yhi = a.ylog ? pow(10, a.yhi) : a.yhi;
+	draw_y_axis(c, &a, nyt, yt, ylab, ylw);
+	draw_x_ticks(c, &a, x0, w);
+	draw_x_title(c, &a, x0, w, xtitle, xtitle_merged);
+	record_area(c, &a, index);
 }
 
 tl_status
@@ -794,7 +628,7 @@ tl_canvas_map(const tl_canvas *c, int i, double x, double y, int *col, int *row)
 	a.xhi = ar.xlog ? log10(ar.xhi) : ar.xhi;
 	a.ylo = ar.ylog ? log10(ar.ylo) : ar.ylo;
 	a.yhi = ar.ylog ? log10(ar.yhi) : ar.yhi;
-	if (to_dots(&a, x, y, &fu, &fv) != 0)
+	if (canvas_to_dots(&a, x, y, &fu, &fv) != 0)
 		return -1;
 	u = (int)lround(fu);
 	v = (int)lround(fv);

@@ -1,6 +1,6 @@
 /*
- * canvas_int.h - private to canvas.c and canvas_draw.c: the grid's cells and
- * the primitives that write them.
+ * canvas_int.h - private to canvas.c, canvas_lines.c and canvas_draw.c: the
+ * grid's cells, the primitives that write them, a panel's plot area.
  */
 #ifndef TL_CANVAS_INT_H
 #define TL_CANVAS_INT_H
@@ -29,6 +29,17 @@ struct tl_canvas {
 	int legend_below;                     /* panel whose legend has the figure's bottom row, -1 */
 };
 
+/* A panel's plot area: cells, dots, ranges (canvas_lines.c draws into it). */
+typedef struct plot_area {
+	int col, row, width, height;   /* cells */
+	int W, H;                      /* dots */
+	double xlo, xhi, ylo, yhi;     /* in X = x or log10 x units */
+	int xlog, ylog;
+} plot_area;
+
+/* ASCII glyph of each colour (the last: muted). */
+extern const char canvas_ascii_glyph[TL_FIG_NCOLORS + 1];
+
 int canvas_text_cells(const char *s);
 void canvas_put_char(tl_canvas *c, int col, int row, uint32_t cp, int attr);
 void canvas_put_weak(tl_canvas *c, int col, int row, uint32_t cp, int attr);
@@ -36,5 +47,9 @@ int canvas_put_text(tl_canvas *c, int col, int row, const char *s, int attr, int
 void canvas_put_centred(tl_canvas *c, int col, int row, int width, const char *s, int attr);
 int canvas_put_note(tl_canvas *c, int width, int bottom, int room, const char *s, int attr);
 void canvas_put_dot(tl_canvas *c, int U, int V, int attr, char glyph);
+/* Continuous dot coordinates of a data point; 0, or -1 when it cannot be drawn. */
+int canvas_to_dots(const plot_area *a, double x, double y, double *fu, double *fv);
+/* Series s (its frame) into the plot area: clipped dashed lines and point marks. */
+void canvas_draw_series(tl_canvas *c, const plot_area *a, const tl_series *s, int frame);
 
 #endif
