@@ -398,10 +398,207 @@ tl_history_data_done(tl_history_data *d)
 }
 
 /*
- * Long on purpose: two passes over one text (the header and a row count, then
- * the rows) sharing its line table, column map and unit scales, each error
- * naming its line.
+ * The header row at line lineno of path: each column's role, unit scale and
+ * slot (cols), the body and seat points named; *ncols columns, *nslots kept.
  */
+static tl_status
+read_header(const char *path, int lineno, char *line, char **fields, column *cols,
+	    point_names *body, point_names *seat, int *ncols, int *nslots, tl_error *err)
+{
+	tl_status st;
+	int time_found = 0;
+
+	*ncols = tl_csv_split(line, fields, CSV_MAX_COLUMNS, TL_CSV_TRIM | TL_CSV_QUOTES);
+	if (*ncols < 0) {
+		st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
+				 "header: unclosed quote or more than %d columns",
+				 CSV_MAX_COLUMNS);
+		return st;
+	}
+	for (int j = 0; j < *ncols; j++) {
+		const char *nm = fields[j];
+		column *c = &cols[j];
+		double f;
+		c->slot = -1;
+		if ((f = tl_csv_unit(nm, "time", TL_Q_TIME, 0)) > 0) {
+			if (time_found) {
+				st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
+						 "two time columns");
+				return st;
+			}
+			time_found = 1;
+			c->role = ROLE_TIME;
+			c->to_si = f;
+		} else if (match_point(nm, "body_", body, &c->index, &c->axis, &c->to_si)) {
+			c->role = ROLE_BODY;
+		} else if (match_point(nm, "seat_", seat, &c->index, &c->axis, &c->to_si)) {
+			c->role = ROLE_SEAT;
+		} else {
+			for (int k = 0; k < TL_HIST_NCHANNELS && c->role == ROLE_IGNORE;
+			     k++)
+				for (int v = 0; v < 2; v++) {
+					const char *base = v ? tl_hist_channels[k].sled
+							     : tl_hist_channels[k].csv;
+					if (base == NULL)
+						continue;
+					f = tl_csv_unit(nm, base, tl_hist_channels[k].quantity, 0);
+					if (f > 0) {
+						c->role = ROLE_CHANNEL;
+						c->index = k;
+						c->to_si = f;
+						c->sled = v;
+						break;
+					}
+				}
+		}
+		if (c->role == ROLE_BODY || c->role == ROLE_SEAT) {
+			point_names *pn = c->role == ROLE_BODY ? body : seat;
+			if (pn->have[c->index][c->axis]) {
+				st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
+						 "column '%s' appears twice", nm);
+				return st;
+			}
+			pn->have[c->index][c->axis] = 1;
+		}
+		if (c->role == ROLE_CHANNEL)
+			for (int i = 0; i < j; i++) {
+				if (cols[i].role != ROLE_CHANNEL || cols[i].index != c->index)
+					continue;
+				if (cols[i].sled == c->sled) {
+					st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
+							 "two columns for channel %s",
+							 tl_hist_channels[c->index].csv);
+					return st;
+				}
+				/* both definitions: the sled-axes one is drawn */
+				if (c->sled)
+					cols[i].role = ROLE_IGNORE;
+				else
+					c->role = ROLE_IGNORE;
+			}
+		if (c->role != ROLE_IGNORE)
+			c->slot = (*nslots)++;
+	}
+	if (!time_found) {
+		st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
+				 "no time column (time_s or time_ms)");
+		return st;
+	}
+	if (*nslots < 2) {
+		st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
+				 "no known channel (t1_ax_g, t1_x_mm, ...: see "
+				 "torsolab(1), PLOT DATA)");
+		return st;
+	}
+	for (int pass = 0; pass < 2; pass++) {
+		point_names *pn = pass ? seat : body;
+		for (int i = 0; i < pn->n; i++)
+			if (!pn->have[i][0] || !pn->have[i][1]) {
+				st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
+						 "point '%s%s' needs both _x and _z columns",
+						 pass ? "seat_" : "body_", pn->name[i]);
+				return st;
+			}
+	}
+	return TL_OK;
+}
+
+/* The data rows after header_line into buf (slot-major, nrows per slot), checked. */
+static tl_status
+read_rows(const char *path, char **lines, int nlines, int header_line, char **fields,
+	  const column *cols, int ncols, int nrows, double *buf, tl_error *err)
+{
+	char *line;
+	int lineno, row = 0;
+	tl_status st;
+
+	for (lineno = header_line + 1; lineno <= nlines && row < nrows; lineno++) {
+		int n;
+		line = lines[lineno - 1];
+		if (skip_line(line))
+			continue;
+		n = tl_csv_split(line, fields, CSV_MAX_COLUMNS, TL_CSV_TRIM | TL_CSV_QUOTES);
+		if (n != ncols) {
+			st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
+					 "%d fields where the header has %d", n < 0 ? 0 : n, ncols);
+			return st;
+		}
+		for (int j = 0; j < ncols; j++) {
+			double v;
+			char *end;
+			if (cols[j].slot < 0)
+				continue;
+			if (fields[j][0] == '\0' || strcasecmp(fields[j], "nan") == 0) {
+				v = NAN;
+			} else {
+				v = strtod(fields[j], &end);
+				if (*end != '\0' || !isfinite(v)) {
+					st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
+							 "column %d: '%s' is not a number", j + 1,
+							 fields[j]);
+					return st;
+				}
+			}
+			v *= cols[j].to_si;
+			if (cols[j].role == ROLE_TIME) {
+				if (!isfinite(v)) {
+					st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
+							 "the time is missing");
+					return st;
+				}
+				if (row > 0 && !(v > buf[(size_t)cols[j].slot * nrows + row - 1])) {
+					st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
+							 "time does not increase");
+					return st;
+				}
+			}
+			buf[(size_t)cols[j].slot * nrows + row] = v;
+		}
+		row++;
+	}
+	return TL_OK;
+}
+
+/* The stick figure's points (body, seat) from their columns, frame-major. */
+static tl_status
+fill_stick(tl_history_data *d, const column *cols, int ncols, const point_names *body,
+	   const point_names *seat, int nrows, tl_error *err)
+{
+	int nb = body->n, ns = seat->n;
+	size_t per = (size_t)(nb + ns) * 2;
+	d->stick_buf = malloc(sizeof(double) * per * (size_t)nrows);
+	if (d->stick_buf == NULL)
+		return tl_error_set(err, TL_ERR_NOMEM, "out of memory");
+	double *bxv = d->stick_buf, *bzv = bxv + (size_t)nb * nrows;
+	double *sxv = bzv + (size_t)nb * nrows, *szv = sxv + (size_t)ns * nrows;
+	for (int j = 0; j < ncols; j++) {
+		double *dst;
+		int np;
+		if (cols[j].role == ROLE_BODY) {
+			dst = cols[j].axis ? bzv : bxv;
+			np = nb;
+		} else if (cols[j].role == ROLE_SEAT) {
+			dst = cols[j].axis ? szv : sxv;
+			np = ns;
+		} else {
+			continue;
+		}
+		for (int i = 0; i < nrows; i++)
+			dst[(size_t)i * np + cols[j].index] =
+				d->buf[(size_t)cols[j].slot * nrows + i];
+	}
+	d->stick.label = d->label;
+	d->stick.nframes = nrows;
+	d->stick.t = d->h.t;
+	d->stick.nbody = nb;
+	d->stick.body_x = bxv;
+	d->stick.body_z = bzv;
+	d->stick.nseat = ns;
+	d->stick.seat_x = ns ? sxv : NULL;
+	d->stick.seat_z = ns ? szv : NULL;
+	return TL_OK;
+}
+
 tl_status
 tl_history_read_csv(const char *path, const char *label, tl_history_data *d, tl_error *err)
 {
@@ -410,7 +607,7 @@ tl_history_read_csv(const char *path, const char *label, tl_history_data *d, tl_
 	column *cols = NULL;
 	point_names *body = NULL, *seat = NULL;
 	size_t len;
-	int ncols = 0, nslots = 0, nrows = 0, header_line = 0, lineno = 0, row = 0, nlines = 0;
+	int ncols = 0, nslots = 0, nrows = 0, header_line = 0, lineno = 0, nlines = 0;
 	tl_status st;
 
 	memset(d, 0, sizeof *d);
@@ -453,100 +650,11 @@ tl_history_read_csv(const char *path, const char *label, tl_history_data *d, tl_
 		if (skip_line(line))
 			continue;
 		if (header_line == 0) {
-			int time_found = 0;
 			header_line = lineno;
-			ncols = tl_csv_split(line, fields, CSV_MAX_COLUMNS, TL_CSV_TRIM | TL_CSV_QUOTES);
-			if (ncols < 0) {
-				st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
-						 "header: unclosed quote or more than %d columns",
-						 CSV_MAX_COLUMNS);
+			st = read_header(path, lineno, line, fields, cols, body, seat, &ncols, &nslots,
+					 err);
+			if (st != TL_OK)
 				goto done;
-			}
-			for (int j = 0; j < ncols; j++) {
-				const char *nm = fields[j];
-				column *c = &cols[j];
-				double f;
-				c->slot = -1;
-				if ((f = tl_csv_unit(nm, "time", TL_Q_TIME, 0)) > 0) {
-					if (time_found) {
-						st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
-								 "two time columns");
-						goto done;
-					}
-					time_found = 1;
-					c->role = ROLE_TIME;
-					c->to_si = f;
-				} else if (match_point(nm, "body_", body, &c->index, &c->axis, &c->to_si)) {
-					c->role = ROLE_BODY;
-				} else if (match_point(nm, "seat_", seat, &c->index, &c->axis, &c->to_si)) {
-					c->role = ROLE_SEAT;
-				} else {
-					for (int k = 0; k < TL_HIST_NCHANNELS && c->role == ROLE_IGNORE;
-					     k++)
-						for (int v = 0; v < 2; v++) {
-							const char *base = v ? tl_hist_channels[k].sled
-									     : tl_hist_channels[k].csv;
-							if (base == NULL)
-								continue;
-							f = tl_csv_unit(nm, base, tl_hist_channels[k].quantity, 0);
-							if (f > 0) {
-								c->role = ROLE_CHANNEL;
-								c->index = k;
-								c->to_si = f;
-								c->sled = v;
-								break;
-							}
-						}
-				}
-				if (c->role == ROLE_BODY || c->role == ROLE_SEAT) {
-					point_names *pn = c->role == ROLE_BODY ? body : seat;
-					if (pn->have[c->index][c->axis]) {
-						st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
-								 "column '%s' appears twice", nm);
-						goto done;
-					}
-					pn->have[c->index][c->axis] = 1;
-				}
-				if (c->role == ROLE_CHANNEL)
-					for (int i = 0; i < j; i++) {
-						if (cols[i].role != ROLE_CHANNEL || cols[i].index != c->index)
-							continue;
-						if (cols[i].sled == c->sled) {
-							st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
-									 "two columns for channel %s",
-									 tl_hist_channels[c->index].csv);
-							goto done;
-						}
-						/* both definitions: the sled-axes one is drawn */
-						if (c->sled)
-							cols[i].role = ROLE_IGNORE;
-						else
-							c->role = ROLE_IGNORE;
-					}
-				if (c->role != ROLE_IGNORE)
-					c->slot = nslots++;
-			}
-			if (!time_found) {
-				st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
-						 "no time column (time_s or time_ms)");
-				goto done;
-			}
-			if (nslots < 2) {
-				st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
-						 "no known channel (t1_ax_g, t1_x_mm, ...: see "
-						 "torsolab(1), PLOT DATA)");
-				goto done;
-			}
-			for (int pass = 0; pass < 2; pass++) {
-				point_names *pn = pass ? seat : body;
-				for (int i = 0; i < pn->n; i++)
-					if (!pn->have[i][0] || !pn->have[i][1]) {
-						st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
-								 "point '%s%s' needs both _x and _z columns",
-								 pass ? "seat_" : "body_", pn->name[i]);
-						goto done;
-					}
-			}
 			continue;
 		}
 		nrows++;
@@ -566,50 +674,9 @@ tl_history_read_csv(const char *path, const char *label, tl_history_data *d, tl_
 		goto done;
 	}
 	/* pass 2: the rows (the text now has NULs for line ends) */
-	for (lineno = header_line + 1; lineno <= nlines && row < nrows; lineno++) {
-		int n;
-		line = lines[lineno - 1];
-		if (skip_line(line))
-			continue;
-		n = tl_csv_split(line, fields, CSV_MAX_COLUMNS, TL_CSV_TRIM | TL_CSV_QUOTES);
-		if (n != ncols) {
-			st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
-					 "%d fields where the header has %d", n < 0 ? 0 : n, ncols);
-			goto done;
-		}
-		for (int j = 0; j < ncols; j++) {
-			double v;
-			char *end;
-			if (cols[j].slot < 0)
-				continue;
-			if (fields[j][0] == '\0' || strcasecmp(fields[j], "nan") == 0) {
-				v = NAN;
-			} else {
-				v = strtod(fields[j], &end);
-				if (*end != '\0' || !isfinite(v)) {
-					st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
-							 "column %d: '%s' is not a number", j + 1,
-							 fields[j]);
-					goto done;
-				}
-			}
-			v *= cols[j].to_si;
-			if (cols[j].role == ROLE_TIME) {
-				if (!isfinite(v)) {
-					st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
-							 "the time is missing");
-					goto done;
-				}
-				if (row > 0 && !(v > d->buf[(size_t)cols[j].slot * nrows + row - 1])) {
-					st = tl_error_at(err, TL_ERR_SYNTAX, path, lineno,
-							 "time does not increase");
-					goto done;
-				}
-			}
-			d->buf[(size_t)cols[j].slot * nrows + row] = v;
-		}
-		row++;
-	}
+	st = read_rows(path, lines, nlines, header_line, fields, cols, ncols, nrows, d->buf, err);
+	if (st != TL_OK)
+		goto done;
 	d->ncols = nslots;
 	if (label)
 		tl_fig_text(d->label, label);
@@ -630,42 +697,8 @@ tl_history_read_csv(const char *path, const char *label, tl_history_data *d, tl_
 		else if (cols[j].role == ROLE_CHANNEL)
 			d->h.ch[cols[j].index] = colv;
 	}
-	if (body->n > 0) {
-		int nb = body->n, ns = seat->n;
-		size_t per = (size_t)(nb + ns) * 2;
-		d->stick_buf = malloc(sizeof(double) * per * (size_t)nrows);
-		if (d->stick_buf == NULL) {
-			st = tl_error_set(err, TL_ERR_NOMEM, "out of memory");
-			goto done;
-		}
-		double *bxv = d->stick_buf, *bzv = bxv + (size_t)nb * nrows;
-		double *sxv = bzv + (size_t)nb * nrows, *szv = sxv + (size_t)ns * nrows;
-		for (int j = 0; j < ncols; j++) {
-			double *dst;
-			int np;
-			if (cols[j].role == ROLE_BODY) {
-				dst = cols[j].axis ? bzv : bxv;
-				np = nb;
-			} else if (cols[j].role == ROLE_SEAT) {
-				dst = cols[j].axis ? szv : sxv;
-				np = ns;
-			} else {
-				continue;
-			}
-			for (int i = 0; i < nrows; i++)
-				dst[(size_t)i * np + cols[j].index] =
-					d->buf[(size_t)cols[j].slot * nrows + i];
-		}
-		d->stick.label = d->label;
-		d->stick.nframes = nrows;
-		d->stick.t = d->h.t;
-		d->stick.nbody = nb;
-		d->stick.body_x = bxv;
-		d->stick.body_z = bzv;
-		d->stick.nseat = ns;
-		d->stick.seat_x = ns ? sxv : NULL;
-		d->stick.seat_z = ns ? szv : NULL;
-	}
+	if (body->n > 0 && (st = fill_stick(d, cols, ncols, body, seat, nrows, err)) != TL_OK)
+		goto done;
 	st = TL_OK;
 done:
 	free(text);
