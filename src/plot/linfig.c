@@ -288,8 +288,8 @@ channel_value(const tl_frf_value *v, tl_excitation exc, int ch, int point)
 
 /*
  * Long on purpose: one figure built in order: the three panels (apparent mass,
- * z and x transmissibility, each with its phase), their peaks, the shared
- * legend.
+ * z and x transmissibility, each with its phase), their markers (the targets'
+ * frequencies, the static mass), the shared legend.
  */
 tl_status
 tl_linfig_frf(const tl_analysis *a, const char *model_name, const tl_linfig_frf_opts *o,
