@@ -26,8 +26,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define RULE "------------------------------------------------------------------------------"
-
 enum {
 	OPT_FREE = 0x2001,
 	OPT_FIX,
@@ -606,40 +604,7 @@ cmd_identify(int argc, char **argv)
 		tl_identify_free(w);
 		return cli_exit_status(st);
 	}
-	identify_print_header(w, tpath, have_ref ? &ref : NULL);
-	identify_print_pairing_rule(w);
-	identify_print_starts(w, verbose);
-	printf("Answer: start %d after %d iterations (%d evaluations); %d of %d starts reached "
-	       "the same answer (every ln p within 1e-4)\n", w->best, w->result[w->best].iter,
-	       w->result[w->best].nevals, w->nsame, w->nresults);
-	printf("Residual: cost 1/2|r|^2 = %.4g (|r| = %.4g tolerances)\n",
-	       w->result[w->best].cost, sqrt(2 * w->result[w->best].cost));
-	identify_print_table3(w, have_ref ? &ref : NULL);
-	identify_print_parameters(w);
-	identify_print_jacobian(w);
-	printf("%s\n", RULE);
-	if (w->nanswers > 1) {
-		printf("%d distinct answers reach the targets (the data do not single one out);\n"
-		       "the answer is the one deepest inside the plausible ranges (least depth:\n"
-		       "sum of ((ln p - centre) / half width)^2 over the ranges, in ln p):\n",
-		       w->nanswers);
-		for (int a = 0; a < w->nanswers; a++) {
-			const tl_id_result *r = &w->result[w->answer_start[a]];
-			double ef = 0.0, ez = 0.0;
-			for (int q = 0; q < w->targets.nmodes; q++) {
-				ef = fmax(ef, fabs(r->err_f[q]));
-				ez = fmax(ez, fabs(r->err_zeta[q]));
-			}
-			printf("  start %2d: depth %.3f, max err f %.3f %%, zeta %.4f%s\n   ",
-			       w->answer_start[a], r->depth, 100 * ef, ez,
-			       w->answer_start[a] == w->best ? "  <- answer" : "");
-			for (int i = 0; i < w->np; i++)
-				printf(" %s_%s %.7g", w->pkind[i] == TL_ID_STIFFNESS ? "k" : "c",
-				       w->model.seg[w->pseg[i]].joint, exp(r->theta[i]));
-			printf("\n");
-			identify_print_branch_modes(w, r);
-		}
-	}
+	identify_print_answer(w, tpath, have_ref ? &ref : NULL, verbose);
 	if (st != TL_OK) {
 		fflush(stdout);
 		cli_error("identify: %s", err.text);

@@ -26,6 +26,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#define RULE "------------------------------------------------------------------------------"
+
 void
 identify_print_header(const tl_identify *w, const char *tpath, const tl_targets *ref)
 {
@@ -334,5 +336,50 @@ identify_reference_errors(const tl_targets *t, const tl_targets *ref, double *ef
 	for (int k = 0; k < t->nmodes; k++) {
 		*ef = fmax(*ef, fabs(ref->mode[k].f - t->mode[k].f) / t->mode[k].f);
 		*ez = fmax(*ez, fabs(ref->mode[k].zeta - t->mode[k].zeta));
+	}
+}
+
+/*
+ * The whole report of a fit that ran: the header, the pairing rule, the
+ * starts, the answer and its residual, Table 3, the parameters, the
+ * Jacobian, and the distinct answers with their branches' modes.
+ */
+void
+identify_print_answer(const tl_identify *w, const char *tpath, const tl_targets *ref,
+		      int verbose)
+{
+	identify_print_header(w, tpath, ref);
+	identify_print_pairing_rule(w);
+	identify_print_starts(w, verbose);
+	printf("Answer: start %d after %d iterations (%d evaluations); %d of %d starts reached "
+	       "the same answer (every ln p within 1e-4)\n", w->best, w->result[w->best].iter,
+	       w->result[w->best].nevals, w->nsame, w->nresults);
+	printf("Residual: cost 1/2|r|^2 = %.4g (|r| = %.4g tolerances)\n",
+	       w->result[w->best].cost, sqrt(2 * w->result[w->best].cost));
+	identify_print_table3(w, ref);
+	identify_print_parameters(w);
+	identify_print_jacobian(w);
+	printf("%s\n", RULE);
+	if (w->nanswers > 1) {
+		printf("%d distinct answers reach the targets (the data do not single one out);\n"
+		       "the answer is the one deepest inside the plausible ranges (least depth:\n"
+		       "sum of ((ln p - centre) / half width)^2 over the ranges, in ln p):\n",
+		       w->nanswers);
+		for (int a = 0; a < w->nanswers; a++) {
+			const tl_id_result *r = &w->result[w->answer_start[a]];
+			double ef = 0.0, ez = 0.0;
+			for (int q = 0; q < w->targets.nmodes; q++) {
+				ef = fmax(ef, fabs(r->err_f[q]));
+				ez = fmax(ez, fabs(r->err_zeta[q]));
+			}
+			printf("  start %2d: depth %.3f, max err f %.3f %%, zeta %.4f%s\n   ",
+			       w->answer_start[a], r->depth, 100 * ef, ez,
+			       w->answer_start[a] == w->best ? "  <- answer" : "");
+			for (int i = 0; i < w->np; i++)
+				printf(" %s_%s %.7g", w->pkind[i] == TL_ID_STIFFNESS ? "k" : "c",
+				       w->model.seg[w->pseg[i]].joint, exp(r->theta[i]));
+			printf("\n");
+			identify_print_branch_modes(w, r);
+		}
 	}
 }

@@ -25,5 +25,8 @@ void identify_print_branch_modes(const tl_identify *w, const tl_id_result *r);
 /* The reference model's errors against the targets: max |e_f| and max |e_zeta| (NaN: none). */
 void identify_reference_errors(const tl_targets *t, const tl_targets *ref, double *ef,
 			       double *ez);
+/* The whole report of a fit that ran, in this order (the functions above). */
+void identify_print_answer(const tl_identify *w, const char *tpath, const tl_targets *ref,
+			   int verbose);
 
 #endif
