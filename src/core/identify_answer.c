@@ -148,13 +148,117 @@ better_answer(const tl_id_result *a, const tl_id_result *b)
 }
 
 /*
- * Long on purpose: the answer rule in its order: the best start, the distinct
- * answers that reach the targets, the answer's analysis, its SVD diagnostics.
+ * The distinct answers that reach the targets (b, the best, first): more
+ * than one means the data do not single one out.
  */
+static void
+find_answers(tl_identify *w, const tl_id_result *b)
+{
+	int np = w->np;
+
+	w->nanswers = 0;
+	if (b->reached)
+		w->answer_start[w->nanswers++] = w->best;
+	for (int s = 0; s < w->nresults; s++) {
+		const tl_id_result *r = &w->result[s];
+		int known = 0;
+		if (!tl_id_state_converged(r->state) || !r->consistent || !r->reached)
+			continue;
+		for (int a = 0; a < w->nanswers && !known; a++) {
+			double dmax = 0.0;
+			for (int i = 0; i < np; i++)
+				if (fabs(r->theta[i] - w->result[w->answer_start[a]].theta[i]) > dmax)
+					dmax = fabs(r->theta[i] - w->result[w->answer_start[a]].theta[i]);
+			known = dmax <= TL_ID_SAME;
+		}
+		if (!known)
+			w->answer_start[w->nanswers++] = s;
+	}
+}
+
+/* From the SVD of J: the singular values, V, the rank, the condition and the sd of ln p. */
+static void
+diagnose(tl_identify *w)
+{
+	int np = w->np, nr = w->nr;
+
+	for (int j = 0; j < np; j++) {
+		w->sv[j] = j < (np < nr ? np : nr) ? w->svd_s[j] : 0.0;
+		for (int i = 0; i < np; i++)
+			w->V[IDX(i, j, np)] = w->svd_vt[IDX(j, i, np)];
+	}
+	w->rank = 0;
+	for (int j = 0; j < np; j++)
+		w->rank += w->sv[j] > TL_ID_RCOND * w->sv[0] && w->sv[j] > 0;
+	w->cond = w->rank == np ? w->sv[0] / w->sv[np - 1] : HUGE_VAL;
+	for (int i = 0; i < np; i++) {
+		double var = 0.0;
+		int undetermined = 0;
+		for (int j = 0; j < np; j++) {
+			double v = w->V[IDX(i, j, np)];
+			if (j < w->rank)
+				var += v * v / (w->sv[j] * w->sv[j]);
+			else if (fabs(v) > 1e-6)
+				undetermined = 1;
+		}
+		w->sd[i] = undetermined ? HUGE_VAL : sqrt(var);
+	}
+}
+
+/* The error of an answer b that misses the targets: its worst miss, the parameters on a bound. */
+static tl_status
+unreachable(const tl_identify *w, const tl_id_result *b, tl_error *err)
+{
+	int np = w->np, nt = w->targets.nmodes;
+	int wk = 0, wz = 0;
+	double worst = -1.0;
+	char bounds[TL_ERROR_MAX / 2] = "";
+	size_t used = 0;
+
+	/* the worst miss in units of its tolerance */
+	for (int k = 0; k < nt; k++) {
+		const tl_target_mode *tm = &w->targets.mode[k];
+		double ef = tm->weight_f > 0 ? fabs(b->err_f[k]) / w->opt.tol_f : 0;
+		double ez = tm->weight_zeta > 0 ? fabs(b->err_zeta[k]) / w->opt.tol_zeta : 0;
+		if (ef > worst) {
+			worst = ef;
+			wk = k;
+			wz = 0;
+		}
+		if (ez > worst) {
+			worst = ez;
+			wk = k;
+			wz = 1;
+		}
+	}
+	for (int i = 0; i < np && used < sizeof bounds; i++) {
+		char name[TL_NAME_MAX + 4];
+		if (!w->at_bound[i])
+			continue;
+		identify_param_name(w, i, name, sizeof name);
+		used += (size_t)snprintf(bounds + used, sizeof bounds - used, "%s%s at its %s "
+					 "bound %.4g", used ? ", " : "", name,
+					 w->at_bound[i] < 0 ? "lower" : "upper",
+					 exp(b->theta[i]));
+	}
+	if (wz)
+		return tl_error_set(err, TL_ERR_UNREACHABLE,
+				    "the targets cannot be reached within the plausible "
+				    "ranges: the best fit misses mode %d's damping ratio by "
+				    "%+.4f (tolerance %.4f)%s%s", w->targets.mode[wk].number,
+				    b->err_zeta[wk], w->opt.tol_zeta, used ? "; " : "",
+				    bounds);
+	return tl_error_set(err, TL_ERR_UNREACHABLE,
+			    "the targets cannot be reached within the plausible ranges: the "
+			    "best fit misses mode %d's frequency by %+.2f %% (tolerance "
+			    "%.2f %%)%s%s", w->targets.mode[wk].number, 100 * b->err_f[wk],
+			    100 * w->opt.tol_f, used ? "; " : "", bounds);
+}
+
 tl_status
 tl_identify_conclude(tl_identify *w, tl_error *err)
 {
-	int np = w->np, nr = w->nr, nt = w->targets.nmodes, counts[TL_ID_BAD_START + 1] = { 0 };
+	int np = w->np, nr = w->nr, counts[TL_ID_BAD_START + 1] = { 0 };
 	const tl_id_result *b;
 	tl_status st;
 	tl_error why;
@@ -191,24 +295,7 @@ tl_identify_conclude(tl_identify *w, tl_error *err)
 	}
 
 	/* distinct answers that reach the targets: more than one means the data do not single one out */
-	w->nanswers = 0;
-	if (b->reached)
-		w->answer_start[w->nanswers++] = w->best;
-	for (int s = 0; s < w->nresults; s++) {
-		const tl_id_result *r = &w->result[s];
-		int known = 0;
-		if (!tl_id_state_converged(r->state) || !r->consistent || !r->reached)
-			continue;
-		for (int a = 0; a < w->nanswers && !known; a++) {
-			double dmax = 0.0;
-			for (int i = 0; i < np; i++)
-				if (fabs(r->theta[i] - w->result[w->answer_start[a]].theta[i]) > dmax)
-					dmax = fabs(r->theta[i] - w->result[w->answer_start[a]].theta[i]);
-			known = dmax <= TL_ID_SAME;
-		}
-		if (!known)
-			w->answer_start[w->nanswers++] = s;
-	}
+	find_answers(w, b);
 
 	/* the answer into the full model, its analysis, pairing and Jacobian */
 	for (int i = 0; i < np; i++) {
@@ -245,27 +332,7 @@ tl_identify_conclude(tl_identify *w, tl_error *err)
 	st = identify_svd(w, w->J, err);
 	if (st != TL_OK)
 		return st;
-	for (int j = 0; j < np; j++) {
-		w->sv[j] = j < (np < nr ? np : nr) ? w->svd_s[j] : 0.0;
-		for (int i = 0; i < np; i++)
-			w->V[IDX(i, j, np)] = w->svd_vt[IDX(j, i, np)];
-	}
-	w->rank = 0;
-	for (int j = 0; j < np; j++)
-		w->rank += w->sv[j] > TL_ID_RCOND * w->sv[0] && w->sv[j] > 0;
-	w->cond = w->rank == np ? w->sv[0] / w->sv[np - 1] : HUGE_VAL;
-	for (int i = 0; i < np; i++) {
-		double var = 0.0;
-		int undetermined = 0;
-		for (int j = 0; j < np; j++) {
-			double v = w->V[IDX(i, j, np)];
-			if (j < w->rank)
-				var += v * v / (w->sv[j] * w->sv[j]);
-			else if (fabs(v) > 1e-6)
-				undetermined = 1;
-		}
-		w->sd[i] = undetermined ? HUGE_VAL : sqrt(var);
-	}
+	diagnose(w);
 
 	if (w->rank < np) {
 		char vec[TL_ERROR_MAX / 2];
@@ -275,51 +342,8 @@ tl_identify_conclude(tl_identify *w, tl_error *err)
 				    "has rank %d for %d parameters (%d residuals); undetermined: %s",
 				    w->rank, np, nr, vec);
 	}
-	if (!b->reached) {
-		int wk = 0, wz = 0;
-		double worst = -1.0;
-		char bounds[TL_ERROR_MAX / 2] = "";
-		size_t used = 0;
-
-		/* the worst miss in units of its tolerance */
-		for (int k = 0; k < nt; k++) {
-			const tl_target_mode *tm = &w->targets.mode[k];
-			double ef = tm->weight_f > 0 ? fabs(b->err_f[k]) / w->opt.tol_f : 0;
-			double ez = tm->weight_zeta > 0 ? fabs(b->err_zeta[k]) / w->opt.tol_zeta : 0;
-			if (ef > worst) {
-				worst = ef;
-				wk = k;
-				wz = 0;
-			}
-			if (ez > worst) {
-				worst = ez;
-				wk = k;
-				wz = 1;
-			}
-		}
-		for (int i = 0; i < np && used < sizeof bounds; i++) {
-			char name[TL_NAME_MAX + 4];
-			if (!w->at_bound[i])
-				continue;
-			identify_param_name(w, i, name, sizeof name);
-			used += (size_t)snprintf(bounds + used, sizeof bounds - used, "%s%s at its %s "
-						 "bound %.4g", used ? ", " : "", name,
-						 w->at_bound[i] < 0 ? "lower" : "upper",
-						 exp(b->theta[i]));
-		}
-		if (wz)
-			return tl_error_set(err, TL_ERR_UNREACHABLE,
-					    "the targets cannot be reached within the plausible "
-					    "ranges: the best fit misses mode %d's damping ratio by "
-					    "%+.4f (tolerance %.4f)%s%s", w->targets.mode[wk].number,
-					    b->err_zeta[wk], w->opt.tol_zeta, used ? "; " : "",
-					    bounds);
-		return tl_error_set(err, TL_ERR_UNREACHABLE,
-				    "the targets cannot be reached within the plausible ranges: the "
-				    "best fit misses mode %d's frequency by %+.2f %% (tolerance "
-				    "%.2f %%)%s%s", w->targets.mode[wk].number, 100 * b->err_f[wk],
-				    100 * w->opt.tol_f, used ? "; " : "", bounds);
-	}
+	if (!b->reached)
+		return unreachable(w, b, err);
 	return TL_OK;
 }
 
