@@ -310,23 +310,12 @@ write_hlabel_place(tl_strbuf *b, const tl_panel *p, const tl_marker *mk)
 	tl_strbuf_addf(b, " front tc rgb '#555555' font ',8'\n");
 }
 
-/*
- * Long on purpose: one panel's gnuplot commands in the order gnuplot needs
- * them: axes, ticks, margins, markers and labels, map, series.
- */
+/* A panel's titles, log scales and ticks, aspect and margins, fixed ranges. */
 static void
-write_panel(tl_strbuf *b, const tl_figure *fig, int i, const int *base, const int *empty,
-	    int zblock, const char *name, int animated)
+write_axes(tl_strbuf *b, const tl_panel *p, int animated)
 {
-	const tl_panel *p = &fig->panel[i];
 	char title[2 * TL_FIG_TEXT_MAX + 4];
-	int any = 0, labelled = 0, nvert = 0, row = 0;
-	double prev_f = 0;
 
-	tl_strbuf_addf(b, "# panel %d\n", i + 1);
-	tl_strbuf_addf(b, "unset arrow\nunset label\nunset logscale\nset size noratio\n"
-		     "set autoscale\nset lmargin -1\nset rmargin -1\nset xtics autofreq\n"
-		     "set ytics autofreq\n");
 	tl_strbuf_addf(b, "set title ");
 	add_quoted(b, p->title);
 	tl_axis_title(&p->x, title, sizeof title);
@@ -382,13 +371,15 @@ write_panel(tl_strbuf *b, const tl_figure *fig, int i, const int *base, const in
 		tl_panel_range(p, 1, -1, &lo, &hi);
 		write_range(b, "y", lo, hi);
 	}
-	for (int k = 0; k < p->nseries; k++)
-		if (p->series[k].label[0] && !empty[k])
-			labelled = 1;
-	if (p->legend && labelled)
-		tl_strbuf_addf(b, "set key %s samplen 2\n", key_position(p->legend_pos));
-	else
-		tl_strbuf_addf(b, "unset key\n");
+}
+
+/* A panel's marker lines (arrows) and their labels, close vertical labels staggered. */
+static void
+write_markers(tl_strbuf *b, const tl_panel *p)
+{
+	int nvert = 0, row = 0;
+	double prev_f = 0;
+
 	for (int k = 0; k < p->nmarkers; k++) {
 		const tl_marker *mk = &p->marker[k];
 		if (!isfinite(mk->value) || ((mk->vertical ? p->x.log : p->y.log) && mk->value <= 0))
@@ -420,30 +411,15 @@ write_panel(tl_strbuf *b, const tl_figure *fig, int i, const int *base, const in
 				write_hlabel_place(b, p, mk);
 		}
 	}
-	if (p->zmap && zblock >= 0) {
-		char cb[2 * TL_FIG_TEXT_MAX + 4];
-		snprintf(cb, sizeof cb, "%s%s%s%s", p->zmap->label, p->zmap->unit[0] ? " [" : "",
-			 p->zmap->unit, p->zmap->unit[0] ? "]" : "");
-		tl_strbuf_addf(b, GP_ZMAP_PALETTE);
-		tl_strbuf_addf(b, "set cbrange [%.10g:%.10g]\nset colorbox\nset cblabel ",
-			       p->zmap->zlo, p->zmap->zhi);
-		add_quoted(b, cb);
-		tl_strbuf_addf(b, "\nset rmargin %d\n", GP_ZMAP_RMARGIN);
-		if (!p->x.fixed && !animated) {
-			double lo, hi;
-			/* the grid's cells fill the frame (tl_panel_range): no autoscale widening */
-			tl_panel_range(p, 0, -1, &lo, &hi);
-			write_range(b, "x", lo, hi);
-			tl_panel_range(p, 1, -1, &lo, &hi);
-			write_range(b, "y", lo, hi);
-		}
-	}
-	if (i == 0 && fig->note[0] && fig->npanels == 1) {
-		/* a single panel has no multiplot title line for the note: a screen label */
-		tl_strbuf_addf(b, "set label ");
-		add_quoted(b, fig->note);
-		tl_strbuf_addf(b, " at screen 0.01, screen 0.02 left front font ',8'\n");
-	}
+}
+
+/* A panel's plot command: the map's block, then each series that has points. */
+static void
+write_plot(tl_strbuf *b, const tl_panel *p, const int *base, const int *empty, int zblock,
+	   const char *name)
+{
+	int any = 0;
+
 	if (p->zmap && zblock >= 0) {
 		tl_strbuf_addf(b, "plot '%s.dat' index %d using 1:2:3 %s notitle", name, zblock,
 			       p->zmap->grid ? "with image" : "with points pt 7 ps 1.3 lc palette");
@@ -477,6 +453,54 @@ write_panel(tl_strbuf *b, const tl_figure *fig, int i, const int *base, const in
 		/* nothing to draw: an empty frame with the axes */
 		tl_strbuf_addf(b, "set key off\nplot NaN notitle");
 	}
+}
+
+/* One panel's gnuplot commands, in the order gnuplot needs them. */
+static void
+write_panel(tl_strbuf *b, const tl_figure *fig, int i, const int *base, const int *empty,
+	    int zblock, const char *name, int animated)
+{
+	const tl_panel *p = &fig->panel[i];
+	int labelled = 0;
+
+	tl_strbuf_addf(b, "# panel %d\n", i + 1);
+	tl_strbuf_addf(b, "unset arrow\nunset label\nunset logscale\nset size noratio\n"
+		     "set autoscale\nset lmargin -1\nset rmargin -1\nset xtics autofreq\n"
+		     "set ytics autofreq\n");
+	write_axes(b, p, animated);
+	for (int k = 0; k < p->nseries; k++)
+		if (p->series[k].label[0] && !empty[k])
+			labelled = 1;
+	if (p->legend && labelled)
+		tl_strbuf_addf(b, "set key %s samplen 2\n", key_position(p->legend_pos));
+	else
+		tl_strbuf_addf(b, "unset key\n");
+	write_markers(b, p);
+	if (p->zmap && zblock >= 0) {
+		char cb[2 * TL_FIG_TEXT_MAX + 4];
+		snprintf(cb, sizeof cb, "%s%s%s%s", p->zmap->label, p->zmap->unit[0] ? " [" : "",
+			 p->zmap->unit, p->zmap->unit[0] ? "]" : "");
+		tl_strbuf_addf(b, GP_ZMAP_PALETTE);
+		tl_strbuf_addf(b, "set cbrange [%.10g:%.10g]\nset colorbox\nset cblabel ",
+			       p->zmap->zlo, p->zmap->zhi);
+		add_quoted(b, cb);
+		tl_strbuf_addf(b, "\nset rmargin %d\n", GP_ZMAP_RMARGIN);
+		if (!p->x.fixed && !animated) {
+			double lo, hi;
+			/* the grid's cells fill the frame (tl_panel_range): no autoscale widening */
+			tl_panel_range(p, 0, -1, &lo, &hi);
+			write_range(b, "x", lo, hi);
+			tl_panel_range(p, 1, -1, &lo, &hi);
+			write_range(b, "y", lo, hi);
+		}
+	}
+	if (i == 0 && fig->note[0] && fig->npanels == 1) {
+		/* a single panel has no multiplot title line for the note: a screen label */
+		tl_strbuf_addf(b, "set label ");
+		add_quoted(b, fig->note);
+		tl_strbuf_addf(b, " at screen 0.01, screen 0.02 left front font ',8'\n");
+	}
+	write_plot(b, p, base, empty, zblock, name);
 	tl_strbuf_addf(b, "\n");
 }
 
