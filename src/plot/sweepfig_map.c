@@ -168,9 +168,121 @@ contour_segments(const tl_zmap *m, double level, double *sx, double *sy)
 }
 
 /*
- * Long on purpose: one figure built in order: the grid of values, the cells,
- * the paper's level as a contour, the optimum, the axes and legend.
+ * The mean of column zc at each node of the grid gx (nx) x gy (ny), over the
+ * runs that ended ok (NaN where none); *maxcount: most runs at one node.
+ * Returns the runs counted.
  */
+static long
+grid_means(const tl_sweep_table *t, int xc, int yc, int zc, const double *gx, int nx,
+	   const double *gy, int ny, double *z, int *count, int *maxcount)
+{
+	long npts = 0;
+
+	for (long r = 0; r < t->nrows; r++) {
+		double xv = t->val[(size_t)r * t->ncols + xc];
+		double yv = t->val[(size_t)r * t->ncols + yc];
+		double zv = t->val[(size_t)r * t->ncols + zc];
+		int i = index_of(gx, nx, xv), j = index_of(gy, ny, yv);
+		if (!t->ok[r] || !isfinite(zv) || i < 0 || j < 0)
+			continue;
+		z[(size_t)j * nx + i] += zv;
+		count[(size_t)j * nx + i]++;
+		npts++;
+	}
+	for (int k = 0; k < nx * ny; k++) {
+		z[k] = count[k] ? z[k] / count[k] : NAN;
+		if (count[k] > *maxcount)
+			*maxcount = count[k];
+	}
+	return npts;
+}
+
+/* The runs that ended ok with finite values as points (gx, gy) of column zc (pz); their count. */
+static long
+scatter_points(const tl_sweep_table *t, int xc, int yc, int zc, double *gx, double *gy,
+	       double *pz)
+{
+	long npts = 0;
+
+	for (long r = 0; r < t->nrows; r++) {
+		double xv = t->val[(size_t)r * t->ncols + xc];
+		double yv = t->val[(size_t)r * t->ncols + yc];
+		double zv = t->val[(size_t)r * t->ncols + zc];
+		if (!t->ok[r] || !isfinite(xv) || !isfinite(yv) || !isfinite(zv))
+			continue;
+		gx[npts] = xv;
+		gy[npts] = yv;
+		pz[npts++] = zv;
+	}
+	return npts;
+}
+
+/*
+ * The contour of the level over the grid map m (nx x ny) as a series
+ * labelled lev_label, or in note (TL_FIG_TEXT_MAX) that the grid never
+ * reaches it; *sx, *sy: its points, the caller's to free.
+ */
+static tl_status
+add_contour(tl_panel *p, const tl_zmap *m, double level, const char *lev_label, int nx,
+	    int ny, double **sx, double **sy, char *note, tl_error *err)
+{
+	size_t cap = (size_t)(nx - 1) * (size_t)(ny - 1) * 6 + 1;
+	int ns;
+
+	*sx = malloc(cap * sizeof **sx);
+	*sy = malloc(cap * sizeof **sy);
+	if (!*sx || !*sy)
+		return tl_error_set(err, TL_ERR_NOMEM, "out of memory");
+	ns = contour_segments(m, level, *sx, *sy);
+	if (ns > 0) {
+		tl_series *se = tl_panel_add_series(p, lev_label, *sx, *sy, ns, 1, err);
+		if (se == NULL)
+			return err->status;
+		se->color = 6;      /* black over the colours */
+		se->dash = 1;
+	} else {
+		snprintf(note, TL_FIG_TEXT_MAX, "%.120s: not reached on this grid", lev_label);
+	}
+	return TL_OK;
+}
+
+/* The rest of the map's note after what note holds: the grid or the runs, the failed runs. */
+static void
+map_note(char *note, size_t size, const tl_sweep_table *t, int grid, int nx, int ny,
+	 int maxcount, long npts, long nfailed)
+{
+	size_t u = strlen(note);
+
+	if (grid)
+		snprintf(note + u, size - u, "%sgrid %d x %d%s", u ? "; " : "", nx, ny,
+			 maxcount > 1 ? ", each node the mean over the other values" : "");
+	else
+		snprintf(note + u, size - u, "%s%ld runs (%s design)", u ? "; " : "",
+			 npts, tl_design_name(t->design.design));
+	u = strlen(note);
+	if (nfailed)
+		snprintf(note + u, size - u, "; %ld failed runs left out", nfailed);
+}
+
+/* The optimum of sweep --optimise (t->optimum, if any) as a point of its own. */
+static tl_status
+add_optimum(const tl_sweep_table *t, tl_panel *p, int xc, int yc, tl_error *err)
+{
+	char buf[TL_FIG_TEXT_MAX];
+
+	for (long r = 0; t->optimum >= 0 && r < t->nrows; r++)
+		if (t->run[r] == t->optimum) {
+			double ox = t->val[(size_t)r * t->ncols + xc], oy = t->val[(size_t)r * t->ncols + yc];
+			tl_series *se;
+			snprintf(buf, sizeof buf, "optimum (run %ld)", t->optimum);
+			if ((se = tl_panel_add_series(p, buf, &ox, &oy, 1, 1, err)) == NULL)
+				return err->status;
+			se->style = TL_STYLE_POINTS;
+			se->color = 1;
+		}
+	return TL_OK;
+}
+
 tl_status
 tl_sweepfig_map(const tl_sweep_table *t, const char *metric, const char *xvalue,
 		const char *yvalue, double level, const char *title, tl_figure **out,
@@ -237,47 +349,20 @@ tl_sweepfig_map(const tl_sweep_table *t, const char *metric, const char *xvalue,
 			tl_error_set(err, TL_ERR_NOMEM, "out of memory");
 			goto fail;
 		}
-		for (long r = 0; r < t->nrows; r++) {
-			double xv = t->val[(size_t)r * t->ncols + xc];
-			double yv = t->val[(size_t)r * t->ncols + yc];
-			double zv = t->val[(size_t)r * t->ncols + col[0]];
-			int i = index_of(gx, nx, xv), j = index_of(gy, ny, yv);
-			if (!t->ok[r] || !isfinite(zv) || i < 0 || j < 0)
-				continue;
-			z[(size_t)j * nx + i] += zv;
-			count[(size_t)j * nx + i]++;
-			npts++;
-		}
-		for (int k = 0; k < nx * ny; k++) {
-			z[k] = count[k] ? z[k] / count[k] : NAN;
-			if (count[k] > maxcount)
-				maxcount = count[k];
-		}
-		if (npts == 0) {
-			tl_error_set(err, TL_ERR_INVALID, "no run that ended ok has a number for '%s'",
-				     metric);
-			goto fail;
-		}
-		m = tl_panel_set_zmap(p, 1, gx, nx, gy, ny, z, t->name[col[0]], t->unit[col[0]], err);
+		npts = grid_means(t, xc, yc, col[0], gx, nx, gy, ny, z, count, &maxcount);
 	} else {
-		for (long r = 0; r < t->nrows; r++) {
-			double xv = t->val[(size_t)r * t->ncols + xc];
-			double yv = t->val[(size_t)r * t->ncols + yc];
-			double zv = t->val[(size_t)r * t->ncols + col[0]];
-			if (!t->ok[r] || !isfinite(xv) || !isfinite(yv) || !isfinite(zv))
-				continue;
-			gx[npts] = xv;
-			gy[npts] = yv;
-			px[npts++] = zv;
-		}
-		if (npts == 0) {
-			tl_error_set(err, TL_ERR_INVALID, "no run that ended ok has a number for '%s'",
-				     metric);
-			goto fail;
-		}
+		npts = scatter_points(t, xc, yc, col[0], gx, gy, px);
+	}
+	if (npts == 0) {
+		tl_error_set(err, TL_ERR_INVALID, "no run that ended ok has a number for '%s'",
+			     metric);
+		goto fail;
+	}
+	if (grid)
+		m = tl_panel_set_zmap(p, 1, gx, nx, gy, ny, z, t->name[col[0]], t->unit[col[0]], err);
+	else
 		m = tl_panel_set_zmap(p, 0, gx, (int)npts, gy, 0, px, t->name[col[0]],
 				      t->unit[col[0]], err);
-	}
 	if (m == NULL)
 		goto fail;
 	/* the level */
@@ -288,24 +373,8 @@ tl_sweepfig_map(const tl_sweep_table *t, const char *metric, const char *xvalue,
 			 m->unit[0] ? " " : "", m->unit);
 	}
 	if (isfinite(level) && grid) {
-		size_t cap = (size_t)(nx - 1) * (size_t)(ny - 1) * 6 + 1;
-		int ns;
-		sx = malloc(cap * sizeof *sx);
-		sy = malloc(cap * sizeof *sy);
-		if (!sx || !sy) {
-			tl_error_set(err, TL_ERR_NOMEM, "out of memory");
+		if (add_contour(p, m, level, lev_label, nx, ny, &sx, &sy, note, err) != TL_OK)
 			goto fail;
-		}
-		ns = contour_segments(m, level, sx, sy);
-		if (ns > 0) {
-			tl_series *se = tl_panel_add_series(p, lev_label, sx, sy, ns, 1, err);
-			if (se == NULL)
-				goto fail;
-			se->color = 6;      /* black over the colours */
-			se->dash = 1;
-		} else {
-			snprintf(note, sizeof note, "%.120s: not reached on this grid", lev_label);
-		}
 	} else if (isfinite(level)) {
 		long below = 0;
 		for (long k = 0; k < npts; k++)
@@ -314,28 +383,9 @@ tl_sweepfig_map(const tl_sweep_table *t, const char *metric, const char *xvalue,
 			 below, npts);
 	}
 	/* the optimum of sweep --optimise */
-	for (long r = 0; t->optimum >= 0 && r < t->nrows; r++)
-		if (t->run[r] == t->optimum) {
-			double ox = t->val[(size_t)r * t->ncols + xc], oy = t->val[(size_t)r * t->ncols + yc];
-			tl_series *se;
-			snprintf(buf, sizeof buf, "optimum (run %ld)", t->optimum);
-			if ((se = tl_panel_add_series(p, buf, &ox, &oy, 1, 1, err)) == NULL)
-				goto fail;
-			se->style = TL_STYLE_POINTS;
-			se->color = 1;
-		}
-	{
-		size_t u = strlen(note);
-		if (grid)
-			snprintf(note + u, sizeof note - u, "%sgrid %d x %d%s", u ? "; " : "", nx, ny,
-				 maxcount > 1 ? ", each node the mean over the other values" : "");
-		else
-			snprintf(note + u, sizeof note - u, "%s%ld runs (%s design)", u ? "; " : "",
-				 npts, tl_design_name(t->design.design));
-		u = strlen(note);
-		if (nfailed)
-			snprintf(note + u, sizeof note - u, "; %ld failed runs left out", nfailed);
-	}
+	if (add_optimum(t, p, xc, yc, err) != TL_OK)
+		goto fail;
+	map_note(note, TL_FIG_TEXT_MAX, t, grid, nx, ny, maxcount, npts, nfailed);
 	tl_fig_text(fig->note, note);
 	free(gx);
 	free(gy);
