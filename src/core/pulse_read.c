@@ -35,10 +35,102 @@ parse_number(const char *s, double *v)
 	return *end == '\0' ? 0 : -1;
 }
 
+/* The header's two fields f0, f1 (nf of them) at lineno: the time in s, *scale of the acceleration. */
+static tl_status
+check_header(const char *filename, int lineno, int nf, const char *f0, const char *f1,
+	     double *scale, tl_error *err)
+{
+	tl_status st;
+
+	if (nf != 2) {
+		st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
+				 "the header must name two columns, time and "
+				 "acceleration (e.g. time_s,accel_g); got %d field%s",
+				 nf, nf == 1 ? "" : "s");
+		return st;
+	}
+	if (tl_csv_unit(f0, NULL, TL_Q_TIME, TL_CSV_ANYCASE) != 1.0) {
+		st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
+				 "the first column's name must end in _s (time in "
+				 "seconds), got '%s'",
+				 f0);
+		return st;
+	}
+	*scale = tl_csv_unit(f1, NULL, TL_Q_ACCELERATION, TL_CSV_ANYCASE);
+	if (*scale == 0.0) {
+		st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
+				 "the second column's name must end in _g or _m_s2 "
+				 "(its unit), got '%s'",
+				 f1);
+		return st;
+	}
+	return TL_OK;
+}
+
 /*
- * Long on purpose: one pass over the lines: header and units, each row checked
- * (finite, increasing time, count) with its line number.
+ * A sample's two fields f0, f1 (nf of them) at lineno into *tv (s), *av (the
+ * file's unit), checked against the n samples before it (t, their lines).
  */
+static tl_status
+check_sample(const char *filename, int lineno, int nf, const char *f0, const char *f1,
+	     double scale, int n, const double *t, const int *lines, double *tv, double *av,
+	     tl_error *err)
+{
+	tl_status st;
+
+	if (nf != 2) {
+		st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
+				 "expected 2 fields (time, acceleration), got %d", nf);
+		return st;
+	}
+	if (parse_number(f0, tv) != 0) {
+		st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
+				 "time '%s' is not a number", f0);
+		return st;
+	}
+	if (parse_number(f1, av) != 0) {
+		st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
+				 "acceleration '%s' is not a number", f1);
+		return st;
+	}
+	if (!isfinite(*tv) || !isfinite(*av)) {
+		st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
+				 "non-finite value ('%s')", isfinite(*tv) ? f1 : f0);
+		return st;
+	}
+	if (n == 0 && *tv < 0.0) {
+		st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
+				 "time %g s is negative: the pulse starts at t = 0 (shift "
+				 "the record so its T-zero is 0)",
+				 *tv);
+		return st;
+	}
+	if (n > 0 && !(*tv > t[n - 1])) {
+		st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
+				 "time %.9g s does not increase (line %d has %.9g s)", *tv,
+				 lines[n - 1], t[n - 1]);
+		return st;
+	}
+	if (*tv > TL_PULSE_MAX_DURATION) {
+		st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
+				 "time %g s is past the %g s a pulse may last", *tv,
+				 TL_PULSE_MAX_DURATION);
+		return st;
+	}
+	if (fabs(*av * scale) > TL_PULSE_MAX_SAMPLE_G * TL_G0) {
+		st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
+				 "acceleration '%s' (%g m/s^2) is beyond +-%g g", f1,
+				 *av * scale, TL_PULSE_MAX_SAMPLE_G);
+		return st;
+	}
+	if (n == TL_PULSE_MAX_SAMPLES) {
+		st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
+				 "more than %d samples", TL_PULSE_MAX_SAMPLES);
+		return st;
+	}
+	return TL_OK;
+}
+
 tl_status
 tl_pulse_parse_csv(const char *buf, size_t len, const char *filename, tl_pulse *p,
 		   tl_error *err)
@@ -62,7 +154,7 @@ tl_pulse_parse_csv(const char *buf, size_t len, const char *filename, tl_pulse *
 	for (line = text; line != NULL; line = next) {
 		char *f[2], *f0, *f1, *s;
 		int nf;
-		double tv, av;
+		double tv = 0.0, av = 0.0;   /* set by check_sample */
 
 		next = strchr(line, '\n');
 		if (next)
@@ -83,80 +175,13 @@ tl_pulse_parse_csv(const char *buf, size_t len, const char *filename, tl_pulse *
 		f1 = f[1];
 		if (!header_line) {
 			header_line = lineno;
-			if (nf != 2) {
-				st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
-						 "the header must name two columns, time and "
-						 "acceleration (e.g. time_s,accel_g); got %d field%s",
-						 nf, nf == 1 ? "" : "s");
+			if ((st = check_header(filename, lineno, nf, f0, f1, &scale, err)) != TL_OK)
 				goto out;
-			}
-			if (tl_csv_unit(f0, NULL, TL_Q_TIME, TL_CSV_ANYCASE) != 1.0) {
-				st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
-						 "the first column's name must end in _s (time in "
-						 "seconds), got '%s'",
-						 f0);
-				goto out;
-			}
-			scale = tl_csv_unit(f1, NULL, TL_Q_ACCELERATION, TL_CSV_ANYCASE);
-			if (scale == 0.0) {
-				st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
-						 "the second column's name must end in _g or _m_s2 "
-						 "(its unit), got '%s'",
-						 f1);
-				goto out;
-			}
 			continue;
 		}
-		if (nf != 2) {
-			st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
-					 "expected 2 fields (time, acceleration), got %d", nf);
+		if ((st = check_sample(filename, lineno, nf, f0, f1, scale, n, t, lines, &tv, &av,
+				       err)) != TL_OK)
 			goto out;
-		}
-		if (parse_number(f0, &tv) != 0) {
-			st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
-					 "time '%s' is not a number", f0);
-			goto out;
-		}
-		if (parse_number(f1, &av) != 0) {
-			st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
-					 "acceleration '%s' is not a number", f1);
-			goto out;
-		}
-		if (!isfinite(tv) || !isfinite(av)) {
-			st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
-					 "non-finite value ('%s')", isfinite(tv) ? f1 : f0);
-			goto out;
-		}
-		if (n == 0 && tv < 0.0) {
-			st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
-					 "time %g s is negative: the pulse starts at t = 0 (shift "
-					 "the record so its T-zero is 0)",
-					 tv);
-			goto out;
-		}
-		if (n > 0 && !(tv > t[n - 1])) {
-			st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
-					 "time %.9g s does not increase (line %d has %.9g s)", tv,
-					 lines[n - 1], t[n - 1]);
-			goto out;
-		}
-		if (tv > TL_PULSE_MAX_DURATION) {
-			st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
-					 "time %g s is past the %g s a pulse may last", tv,
-					 TL_PULSE_MAX_DURATION);
-			goto out;
-		}
-		if (fabs(av * scale) > TL_PULSE_MAX_SAMPLE_G * TL_G0) {
-			st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
-					 "acceleration '%s' (%g m/s^2) is beyond +-%g g", f1,
-					 av * scale, TL_PULSE_MAX_SAMPLE_G);
-			goto out;
-		}
-		if (n == TL_PULSE_MAX_SAMPLES) {
-			st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
-					 "more than %d samples", TL_PULSE_MAX_SAMPLES);
-			goto out;
-		}
 		if (n == cap) {
 			int ncap = cap ? 2 * cap : 256;
 			double *nt, *na;
