@@ -181,10 +181,123 @@ field_number(const char *s, double *v)
 }
 
 /*
- * Long on purpose: the study read and checked, then its two reports in order
- * (Sobol indices of a Saltelli design, SRCs of any design) over the same
- * table.
+ * --analyse's Sobol indices of a Saltelli study: per metric column and value,
+ * S1 and ST with bootstrap intervals over the whole base rows (val: nruns x
+ * nc, ok: each run's status).  0, or TL_EXIT_SOFTWARE out of memory.
  */
+static int
+print_sobol(const sweep_args *a, const tl_design_info *di, char **names, const double *val,
+	    const signed char *ok, int nc, int k)
+{
+	tl_error err;
+
+	long n = di->n;
+	double *yA = malloc((size_t)n * sizeof *yA), *yB = malloc((size_t)n * sizeof *yB);
+	double *yAB = malloc((size_t)n * (size_t)k * sizeof *yAB);
+	tl_sobol_index *ix = malloc((size_t)k * sizeof *ix);
+	if (yA == NULL || yB == NULL || yAB == NULL || ix == NULL) {
+		free(yA);
+		free(yB);
+		free(yAB);
+		free(ix);
+		return TL_EXIT_SOFTWARE;
+	}
+	printf("# first order: Saltelli et al. 2010 (Comput Phys Commun 181:259) Table 2 (b); "
+	       "total: Jansen 1999; %d bootstrap resamples of the base rows, seed %" PRIu64
+	       ", %.3g intervals; a base row counts only when its %d runs all ended ok\n",
+	       a->nboot, a->seed, a->level, k + 2);
+	printf("metric,value,S1,S1_low,S1_high,ST,ST_low,ST_high,base_rows,note\n");
+	for (int c = k + 1; c < nc - 1; c++) {
+		long m = 0;
+		double var;
+		for (long j = 0; j < n; j++) {
+			long r0 = j * (k + 2);
+			int whole = 1;
+			for (int q = 0; q < k + 2; q++)
+				whole &= ok[r0 + q] == 1 && !isnan(val[(size_t)(r0 + q) * nc + c]);
+			if (!whole)
+				continue;
+			yA[m] = val[(size_t)r0 * nc + c];
+			yB[m] = val[(size_t)(r0 + 1) * nc + c];
+			for (int i = 0; i < k; i++)
+				yAB[(size_t)m * k + i] = val[(size_t)(r0 + 2 + i) * nc + c];
+			m++;
+		}
+		if (m == 0)
+			continue;      /* a text column, or a figure no run has */
+		if (tl_sobol_estimate(m, k, yA, yB, yAB, a->nboot, a->seed, a->level, ix,
+				      &var, &err) != TL_OK) {
+			for (int i = 0; i < k; i++) {
+				printf("%s,%s,,,,,,,%ld,", names[c], names[i + 1], m);
+				cli_csv_string(stdout, err.text);
+				printf("\n");
+			}
+			continue;
+		}
+		for (int i = 0; i < k; i++)
+			printf("%s,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%ld,%s\n", names[c],
+			       names[i + 1], ix[i].s1, ix[i].s1_lo, ix[i].s1_hi, ix[i].st,
+			       ix[i].st_lo, ix[i].st_hi, m, m < n ? "some rows failed" : "");
+	}
+	free(yA);
+	free(yB);
+	free(yAB);
+	free(ix);
+	return 0;
+}
+
+/*
+ * --analyse's standardised regression coefficients of any other design: per
+ * metric column and value, SRC and R2 over the runs that ended ok.  0, or
+ * TL_EXIT_SOFTWARE out of memory.
+ */
+static int
+print_src(const tl_design_info *di, char **names, const double *val, const signed char *ok,
+	  int nc, int k)
+{
+	tl_error err;
+
+	double *x = malloc((size_t)di->nruns * (size_t)k * sizeof *x);
+	double *y = malloc((size_t)di->nruns * sizeof *y), *src = malloc((size_t)k * sizeof *src);
+	if (x == NULL || y == NULL || src == NULL) {
+		free(x);
+		free(y);
+		free(src);
+		return TL_EXIT_SOFTWARE;
+	}
+	printf("# standardised regression coefficients SRC_i = b_i sd(x_i)/sd(y) of the "
+	       "least-squares fit y = b0 + sum b_i x_i over the runs that ended ok; "
+	       "meaningful when R2 is near 1 (Saltelli et al. 2008, The Primer, 1.2.5)\n");
+	printf("metric,value,SRC,R2,runs,note\n");
+	for (int c = k + 1; c < nc - 1; c++) {
+		long m = 0;
+		double r2;
+		for (long r = 0; r < di->nruns; r++) {
+			if (ok[r] != 1 || isnan(val[(size_t)r * nc + c]))
+				continue;
+			for (int i = 0; i < k; i++)
+				x[(size_t)m * k + i] = val[(size_t)r * nc + 1 + i];
+			y[m++] = val[(size_t)r * nc + c];
+		}
+		if (m == 0)
+			continue;
+		if (tl_src_estimate(m, k, x, y, src, &r2, &err) != TL_OK) {
+			for (int i = 0; i < k; i++) {
+				printf("%s,%s,,,%ld,", names[c], names[i + 1], m);
+				cli_csv_string(stdout, err.text);
+				printf("\n");
+			}
+			continue;
+		}
+		for (int i = 0; i < k; i++)
+			printf("%s,%s,%.4f,%.4f,%ld,\n", names[c], names[i + 1], src[i], r2, m);
+	}
+	free(x);
+	free(y);
+	free(src);
+	return 0;
+}
+
 int
 sweep_analyse(const sweep_args *a)
 {
@@ -254,101 +367,12 @@ sweep_analyse(const sweep_args *a)
 		}
 	}
 	printf("# torsolab sweep --analyse %s: %s\n", a->analyse, dl + 2);
-	if (di.design == TL_DESIGN_SALTELLI) {
-		long n = di.n;
-		double *yA = malloc((size_t)n * sizeof *yA), *yB = malloc((size_t)n * sizeof *yB);
-		double *yAB = malloc((size_t)n * (size_t)k * sizeof *yAB);
-		tl_sobol_index *ix = malloc((size_t)k * sizeof *ix);
-		if (yA == NULL || yB == NULL || yAB == NULL || ix == NULL) {
-			free(yA);
-			free(yB);
-			free(yAB);
-			free(ix);
-			rc = TL_EXIT_SOFTWARE;
-			goto done;
-		}
-		printf("# first order: Saltelli et al. 2010 (Comput Phys Commun 181:259) Table 2 (b); "
-		       "total: Jansen 1999; %d bootstrap resamples of the base rows, seed %" PRIu64
-		       ", %.3g intervals; a base row counts only when its %d runs all ended ok\n",
-		       a->nboot, a->seed, a->level, k + 2);
-		printf("metric,value,S1,S1_low,S1_high,ST,ST_low,ST_high,base_rows,note\n");
-		for (int c = k + 1; c < nc - 1; c++) {
-			long m = 0;
-			double var;
-			for (long j = 0; j < n; j++) {
-				long r0 = j * (k + 2);
-				int whole = 1;
-				for (int q = 0; q < k + 2; q++)
-					whole &= ok[r0 + q] == 1 && !isnan(val[(size_t)(r0 + q) * nc + c]);
-				if (!whole)
-					continue;
-				yA[m] = val[(size_t)r0 * nc + c];
-				yB[m] = val[(size_t)(r0 + 1) * nc + c];
-				for (int i = 0; i < k; i++)
-					yAB[(size_t)m * k + i] = val[(size_t)(r0 + 2 + i) * nc + c];
-				m++;
-			}
-			if (m == 0)
-				continue;      /* a text column, or a figure no run has */
-			if (tl_sobol_estimate(m, k, yA, yB, yAB, a->nboot, a->seed, a->level, ix,
-					      &var, &err) != TL_OK) {
-				for (int i = 0; i < k; i++) {
-					printf("%s,%s,,,,,,,%ld,", names[c], names[i + 1], m);
-					cli_csv_string(stdout, err.text);
-					printf("\n");
-				}
-				continue;
-			}
-			for (int i = 0; i < k; i++)
-				printf("%s,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%ld,%s\n", names[c],
-				       names[i + 1], ix[i].s1, ix[i].s1_lo, ix[i].s1_hi, ix[i].st,
-				       ix[i].st_lo, ix[i].st_hi, m, m < n ? "some rows failed" : "");
-		}
-		free(yA);
-		free(yB);
-		free(yAB);
-		free(ix);
-	} else {
-		double *x = malloc((size_t)di.nruns * (size_t)k * sizeof *x);
-		double *y = malloc((size_t)di.nruns * sizeof *y), *src = malloc((size_t)k * sizeof *src);
-		if (x == NULL || y == NULL || src == NULL) {
-			free(x);
-			free(y);
-			free(src);
-			rc = TL_EXIT_SOFTWARE;
-			goto done;
-		}
-		printf("# standardised regression coefficients SRC_i = b_i sd(x_i)/sd(y) of the "
-		       "least-squares fit y = b0 + sum b_i x_i over the runs that ended ok; "
-		       "meaningful when R2 is near 1 (Saltelli et al. 2008, The Primer, 1.2.5)\n");
-		printf("metric,value,SRC,R2,runs,note\n");
-		for (int c = k + 1; c < nc - 1; c++) {
-			long m = 0;
-			double r2;
-			for (long r = 0; r < di.nruns; r++) {
-				if (ok[r] != 1 || isnan(val[(size_t)r * nc + c]))
-					continue;
-				for (int i = 0; i < k; i++)
-					x[(size_t)m * k + i] = val[(size_t)r * nc + 1 + i];
-				y[m++] = val[(size_t)r * nc + c];
-			}
-			if (m == 0)
-				continue;
-			if (tl_src_estimate(m, k, x, y, src, &r2, &err) != TL_OK) {
-				for (int i = 0; i < k; i++) {
-					printf("%s,%s,,,%ld,", names[c], names[i + 1], m);
-					cli_csv_string(stdout, err.text);
-					printf("\n");
-				}
-				continue;
-			}
-			for (int i = 0; i < k; i++)
-				printf("%s,%s,%.4f,%.4f,%ld,\n", names[c], names[i + 1], src[i], r2, m);
-		}
-		free(x);
-		free(y);
-		free(src);
-	}
+	if (di.design == TL_DESIGN_SALTELLI)
+		rc = print_sobol(a, &di, names, val, ok, nc, k);
+	else
+		rc = print_src(&di, names, val, ok, nc, k);
+	if (rc != 0)
+		goto done;
 	if (fflush(stdout) != 0)
 		rc = TL_EXIT_CANTCREAT;
 done:
