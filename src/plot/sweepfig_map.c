@@ -283,6 +283,10 @@ add_optimum(const tl_sweep_table *t, tl_panel *p, int xc, int yc, tl_error *err)
 	return TL_OK;
 }
 
+/*
+ * Long on purpose (a little): the checks, the two kinds of map, the level
+ * and the one cleanup share its buffers.
+ */
 tl_status
 tl_sweepfig_map(const tl_sweep_table *t, const char *metric, const char *xvalue,
 		const char *yvalue, double level, const char *title, tl_figure **out,
