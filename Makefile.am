@@ -29,16 +29,16 @@ src_libtorsolab_a_SOURCES = \
 	src/core/ini.c src/core/ini.h \
 	src/core/params.c src/core/params.h \
 	src/core/datapath.c src/core/datapath.h \
-	src/core/model.c src/core/model.h \
+	src/core/model.c src/core/model_write.c src/core/model.h \
 	src/core/targets.c src/core/targets.h \
 	src/core/linear.c src/core/linear.h \
 	src/core/modal.c src/core/modal.h \
 	src/core/frf.c src/core/frf.h \
 	src/core/analysis.c src/core/analysis.h \
-	src/core/pulse.c src/core/pulse.h \
+	src/core/pulse.c src/core/pulse_read.c src/core/pulse.h src/core/pulse_int.h \
 	src/core/cfc.c src/core/cfc.h \
 	src/core/criteria.c src/core/criteria.h \
-	src/core/identify.c src/core/identify.h \
+	src/core/identify.c src/core/identify_answer.c src/core/identify.h src/core/identify_int.h \
 	src/core/idfront.c src/core/idfront.h \
 	src/core/idgeom.c src/core/idgeom.h \
 	src/core/seat.c src/core/seat.h \
@@ -54,7 +54,7 @@ src_libtorsolab_a_SOURCES = \
 	src/core/paper.c src/core/paper.h \
 	src/core/paramref.c src/core/paramref.h \
 	src/core/ranges.c src/core/ranges.h \
-	src/core/study.c src/core/study.h \
+	src/core/study.c src/core/study_estimate.c src/core/study.h \
 	src/core/optimise.c src/core/optimise.h
 
 CORE_LIBS = src/libtorsolab.a $(GSL_LIBS) $(LINALG_LIBS) $(LIBS)
@@ -68,6 +68,7 @@ src_libtorsolesson_a_CFLAGS = $(AM_CFLAGS) $(LAPACKE_CFLAGS) $(GSL_CFLAGS)
 src_libtorsolesson_a_SOURCES = \
 	src/lesson/expr.h src/lesson/expr_int.h \
 	src/lesson/expr_parse.c \
+	src/lesson/expr_define.c \
 	src/lesson/expr_params.c \
 	src/lesson/expr_eval.c \
 	src/lesson/expr_functions.c \
@@ -90,13 +91,13 @@ LESSON_LIBS = src/libtorsolesson.a $(CORE_LIBS)
 noinst_LIBRARIES += src/libtorsoplot.a
 src_libtorsoplot_a_SOURCES = \
 	src/plot/figure.c src/plot/figure.h \
-	src/plot/canvas.c src/plot/canvas.h \
-	src/plot/gnuplot.c src/plot/gnuplot.h \
+	src/plot/canvas.c src/plot/canvas_draw.c src/plot/canvas_lines.c src/plot/canvas.h src/plot/canvas_int.h \
+	src/plot/gnuplot.c src/plot/gnuplot_run.c src/plot/gnuplot.h src/plot/gnuplot_int.h \
 	src/plot/linfig.c src/plot/linfig.h \
 	src/plot/frontfig.c src/plot/frontfig.h \
 	src/plot/impactrun.c src/plot/impactrun.h \
 	src/plot/impactfig.c src/plot/impactfig.h \
-	src/plot/sweepfig.c src/plot/sweepfig.h
+	src/plot/sweepfig.c src/plot/sweepfig_map.c src/plot/sweepfig.h src/plot/sweepfig_int.h
 PLOT_LIBS = src/libtorsoplot.a $(CORE_LIBS)
 # the front ends: plots and lessons over core
 FRONT_LIBS = src/libtorsolesson.a $(PLOT_LIBS)
@@ -119,6 +120,7 @@ src_libtorsotui_a_SOURCES = \
 	src/tui/ident.c src/tui/ident.h \
 	src/tui/rear.c src/tui/rear.h \
 	src/tui/sweep.c src/tui/sweep.h \
+	src/tui/actions_files.c \
 	src/tui/actions_sweep.c \
 	src/tui/view_sweep.c \
 	src/tui/results.c src/tui/results.h \
@@ -130,7 +132,7 @@ src_libtorsotui_a_SOURCES = \
 	src/tui/view_help.c \
 	src/tui/view_ident.c \
 	src/tui/view_impact.c \
-	src/tui/course.c src/tui/course.h \
+	src/tui/course.c src/tui/course_recover.c src/tui/course.h \
 	src/tui/actions_course.c \
 	src/tui/seatedit.c src/tui/seatedit.h \
 	src/tui/view_lesson.c \
@@ -151,9 +153,9 @@ src_torsolab_SOURCES = \
 	src/cli/cmd_plot.c \
 	src/cli/cmd_keys.c \
 	src/cli/cmd_pulse.c \
-	src/cli/cmd_identify.c \
-	src/cli/cmd_impact.c \
-	src/cli/cmd_sweep.c src/cli/sweep.h src/cli/sweep_files.c src/cli/sweep_optimise.c
+	src/cli/cmd_identify.c src/cli/identify_report.c src/cli/identify_report.h \
+	src/cli/cmd_impact.c src/cli/cmd_compare.c src/cli/cmd_impact.h \
+	src/cli/cmd_sweep.c src/cli/sweep_args.c src/cli/sweep.h src/cli/sweep_files.c src/cli/sweep_optimise.c
 src_torsolab_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS)
 src_torsolab_LDADD = $(TUI_LIBS)
 
