@@ -52,7 +52,7 @@ const cli_command *cli_find_command(const char *name);
  * control byte - ESC, BEL, DEL, a C1 control - and every byte that is not
  * valid UTF-8 becomes '?', so a name cannot clear the screen or set the
  * window title.  Returns dst.  Only for the human reports; CSV keeps the
- * text as it is (quoted, cli_csv_string).
+ * text as it is (quoted, tl_csv_put_text of core/csv.h).
  */
 char *cli_term_text(char *dst, size_t size, const char *s, int lines);
 
@@ -178,7 +178,6 @@ int cli_parse_int(const char *s, int lo, int hi, int *out);
 int cli_split_list(const char *s, char names[][TL_NAME_MAX], int max);
 
 /* Write a CSV field: quoted when it holds , " or a line break. */
-void cli_csv_string(FILE *fp, const char *s);
 
 /* Subcommands. */
 int cmd_modes(int argc, char **argv);

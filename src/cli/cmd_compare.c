@@ -7,6 +7,7 @@
 #include "config.h"
 #include "cli.h"
 #include "cmd_impact.h"
+#include "../core/csv.h"
 #include "../core/criteria.h"
 #include "../core/datapath.h"
 #include "../core/fileio.h"
@@ -184,13 +185,13 @@ print_comparison_row(int csv, const char *name, const char *what, double value,
 			printf("%.4g,%.4g,%.4g,%.4g,%.4g,", c->peak, c->slope, c->c1f, c->c1r, c->vel);
 		else
 			printf(",,,,,");
-		cli_csv_string(stdout, c->ok ? tl_rot_pattern_name(c->pf) : "");
+		tl_csv_put_text(stdout, c->ok ? tl_rot_pattern_name(c->pf) : "");
 		printf(",");
-		cli_csv_string(stdout, c->ok ? tl_rot_pattern_name(c->pr) : "");
+		tl_csv_put_text(stdout, c->ok ? tl_rot_pattern_name(c->pr) : "");
 		printf(",");
-		cli_csv_string(stdout, c->ok ? "" : c->why);
+		tl_csv_put_text(stdout, c->ok ? "" : c->why);
 		printf(",");
-		cli_csv_string(stdout, source ? source : "");
+		tl_csv_put_text(stdout, source ? source : "");
 		printf("\n");
 		return;
 	}
@@ -480,16 +481,16 @@ cmd_compare(int argc, char **argv)
 				printf("%.6g", p);
 			printf(",");
 			paper_text(row->name, pt, sizeof pt);
-			cli_csv_string(stdout, pt);
+			tl_csv_put_text(stdout, pt);
 			printf("\n");
 		}
 		printf("head_torso_rotation_pattern,,");
-		cli_csv_string(stdout, tl_rot_pattern_name(mf.rot_pattern));
+		tl_csv_put_text(stdout, tl_rot_pattern_name(mf.rot_pattern));
 		printf(",");
-		cli_csv_string(stdout, tl_rot_pattern_name(mr.rot_pattern));
+		tl_csv_put_text(stdout, tl_rot_pattern_name(mr.rot_pattern));
 		printf(",,");
 		paper_text("head_torso_rotation_pattern", pt, sizeof pt);
-		cli_csv_string(stdout, pt);
+		tl_csv_put_text(stdout, pt);
 		printf("\n");
 		goto done;
 	}

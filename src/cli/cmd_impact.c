@@ -10,6 +10,7 @@
 #include "config.h"
 #include "cli.h"
 #include "cmd_impact.h"
+#include "../core/csv.h"
 #include "../core/criteria.h"
 #include "../core/datapath.h"
 #include "../core/fileio.h"
@@ -456,7 +457,7 @@ print_metrics_csv(const tl_impact_metrics *m)
 		printf("\n");
 	}
 	printf("head_torso_rotation_pattern,,");
-	cli_csv_string(stdout, tl_rot_pattern_name(m->rot_pattern));
+	tl_csv_put_text(stdout, tl_rot_pattern_name(m->rot_pattern));
 	printf("\nnkm_case,,%s\n", m->nkm.max > 0 ? tl_nkm_case_names[m->nkm.which] : "");
 }
 

@@ -77,14 +77,6 @@ catch_stop(void)
 
 /* ---- formatting ----------------------------------------------------------- */
 
-/* The shortest %.Ng (15 to 17 digits) that reads back as v: a row's values
- * are exactly the run's, and 0.04 stays "0.04". */
-void
-sweep_fmt_exact(double v, char *buf, size_t size)
-{
-	tl_csv_real_exact(v, buf, size);
-}
-
 static const char *
 torso_name(int t)
 {
@@ -103,7 +95,7 @@ sweep_format_row(long run, const tl_study *s, const double *x, const sweep_args 
 		return NULL;
 	fprintf(fp, "%ld", run);
 	for (int i = 0; i < s->nvars; i++) {
-		sweep_fmt_exact(x[i], v, sizeof v);
+		tl_csv_real_exact(x[i], v, sizeof v);
 		fprintf(fp, ",%s", v);
 	}
 	for (int t = 0; t < a->ntorso; t++) {
@@ -115,7 +107,7 @@ sweep_format_row(long run, const tl_study *s, const double *x, const sweep_args 
 		}
 		fputc(',', fp);
 		if (ok)
-			cli_csv_string(fp, tl_rot_pattern_name(m[t].rot_pattern));
+			tl_csv_put_text(fp, tl_rot_pattern_name(m[t].rot_pattern));
 		fprintf(fp, ",%s", ok && m[t].nkm.max > 0 ? tl_nkm_case_names[m[t].nkm.which] : "");
 	}
 	if (a->ntorso == 2) {   /* both torsos: the distance to the paper (paper.h) */
@@ -152,7 +144,7 @@ sweep_format_row(long run, const tl_study *s, const double *x, const sweep_args 
 		for (char *c = one; *c; c++)
 			if (*c == '\n' || *c == '\r')
 				*c = ' ';
-		cli_csv_string(fp, one);
+		tl_csv_put_text(fp, one);
 	}
 	fputc('\n', fp);
 	if (fclose(fp) != 0) {
@@ -250,8 +242,8 @@ sweep_format_header(const tl_study *s, const sweep_args *a, const sweep_inputs *
 		fprintf(fp, " --base %s", s->base_random ? "random" : "sobol");
 	fprintf(fp, " --torso %s", a->ntorso == 2 ? "both" : torso_name(a->torso[0]));
 	for (int i = 0; i < s->nvars; i++) {
-		sweep_fmt_exact(s->var[i].range.low, lo, sizeof lo);
-		sweep_fmt_exact(s->var[i].range.high, hi, sizeof hi);
+		tl_csv_real_exact(s->var[i].range.low, lo, sizeof lo);
+		tl_csv_real_exact(s->var[i].range.high, hi, sizeof hi);
 		fprintf(fp, " --vary '%s=%s:%s", s->var[i].range.name, lo, hi);
 		if (s->design == TL_DESIGN_GRID)
 			fprintf(fp, ":%d", s->var[i].levels);
@@ -273,8 +265,8 @@ sweep_format_header(const tl_study *s, const sweep_args *a, const sweep_inputs *
 	for (int i = 0; i < s->nvars; i++) {
 		const tl_range *r = &s->var[i].range;
 		const char *unit = tl_range_unit(r);
-		sweep_fmt_exact(r->low, lo, sizeof lo);
-		sweep_fmt_exact(r->high, hi, sizeof hi);
+		tl_csv_real_exact(r->low, lo, sizeof lo);
+		tl_csv_real_exact(r->high, hi, sizeof hi);
 		fprintf(fp, "# value %s: %s [%s]", r->name, tl_range_file_name(r->file),
 			r->section[0]);
 		for (int k = 1; k < r->nsections; k++)
@@ -301,7 +293,7 @@ sweep_format_header(const tl_study *s, const sweep_args *a, const sweep_inputs *
 	fprintf(fp, "run");
 	for (int i = 0; i < s->nvars; i++) {
 		fputc(',', fp);
-		cli_csv_string(fp, s->var[i].range.name);
+		tl_csv_put_text(fp, s->var[i].range.name);
 	}
 	for (int t = 0; t < a->ntorso; t++) {
 		const char *tn = torso_name(a->torso[t]);

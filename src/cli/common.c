@@ -368,8 +368,3 @@ cli_load_comparisons(const tl_model *m, tl_targets *targets, int *have_targets,
 	*have_reference = m->reference[0] ? load_one(m, m->reference, reference) : 0;
 }
 
-void
-cli_csv_string(FILE *fp, const char *s)
-{
-	tl_csv_put_text(fp, s);
-}

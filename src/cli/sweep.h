@@ -89,8 +89,6 @@ char *sweep_format_row(long run, const tl_study *s, const double *x, const sweep
 void sweep_run_point(const tl_study *s, const sweep_args *a, const sweep_inputs *in, long run,
 		     const double *x, tl_model *m, tl_seat *seat, tl_pulse *p, tl_impact **ws,
 		     char **row);
-/* The shortest %.Ng (15 to 17 digits) that reads back as v. */
-void sweep_fmt_exact(double v, char *buf, size_t size);
 
 /* sweep --optimise (sweep_optimise.c): an exit status. */
 int sweep_optimise(const sweep_args *a);

@@ -229,7 +229,7 @@ print_sobol(const sweep_args *a, const tl_design_info *di, char **names, const d
 				      &var, &err) != TL_OK) {
 			for (int i = 0; i < k; i++) {
 				printf("%s,%s,,,,,,,%ld,", names[c], names[i + 1], m);
-				cli_csv_string(stdout, err.text);
+				tl_csv_put_text(stdout, err.text);
 				printf("\n");
 			}
 			continue;
@@ -284,7 +284,7 @@ print_src(const tl_design_info *di, char **names, const double *val, const signe
 		if (tl_src_estimate(m, k, x, y, src, &r2, &err) != TL_OK) {
 			for (int i = 0; i < k; i++) {
 				printf("%s,%s,,,%ld,", names[c], names[i + 1], m);
-				cli_csv_string(stdout, err.text);
+				tl_csv_put_text(stdout, err.text);
 				printf("\n");
 			}
 			continue;
@@ -532,7 +532,7 @@ sweep_accept(const sweep_args *a)
 	       "median_in_range\n");
 	for (int i = 0; i < k; i++) {
 		const tl_abc_value *v = &abc.v[i];
-		cli_csv_string(stdout, names[1 + i]);
+		tl_csv_put_text(stdout, names[1 + i]);
 		printf(",%.6g,%.6g,%ld", lo[i], hi[i], abc.naccepted);
 		if (abc.naccepted > 0) {
 			printf(",%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f\n", v->mean, v->sd,
@@ -547,7 +547,7 @@ sweep_accept(const sweep_args *a)
 		for (int i = 0; i < k; i++)
 			for (int b = 0; b < a->bins; b++) {
 				double w = (hi[i] - lo[i]) / a->bins;
-				cli_csv_string(stdout, names[1 + i]);
+				tl_csv_put_text(stdout, names[1 + i]);
 				printf(",%d,%.6g,%.6g,%ld,%ld\n", b, lo[i] + b * w, lo[i] + (b + 1) * w,
 				       abc.v[i].prior_bin[b], abc.v[i].post_bin[b]);
 			}
@@ -569,7 +569,7 @@ sweep_accept(const sweep_args *a)
 		printf("\nclosest,run,distance");
 		for (int i = 0; i < k; i++) {
 			putchar(',');
-			cli_csv_string(stdout, names[1 + i]);
+			tl_csv_put_text(stdout, names[1 + i]);
 		}
 		printf("\n");
 		for (long i = 0; i < m && i < ACCEPT_CLOSEST; i++) {

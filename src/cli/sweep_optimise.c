@@ -216,16 +216,16 @@ print_report(const opt_ctx *c, const tl_opt_problem *p, const tl_opt_result *r)
 		const char *u = tl_range_unit(g);
 		char name[TL_NAME_MAX + 80];
 		snprintf(name, sizeof name, "%s%s%s%s", g->name, u[0] ? " [" : "", u, u[0] ? "]" : "");
-		sweep_fmt_exact(p->lo[i], lo, sizeof lo);
-		sweep_fmt_exact(p->hi[i], hi, sizeof hi);
+		tl_csv_real_exact(p->lo[i], lo, sizeof lo);
+		tl_csv_real_exact(p->hi[i], hi, sizeof hi);
 		printf("%-36s", name);
-		sweep_fmt_exact(s0->x[i], v, sizeof v);
+		tl_csv_real_exact(s0->x[i], v, sizeof v);
 		printf("  %-22s", v);
-		sweep_fmt_exact(b->x[i], v, sizeof v);
+		tl_csv_real_exact(b->x[i], v, sizeof v);
 		printf("  %-22s  %s .. %s%s", v, lo, hi,
 		       b->x[i] == p->lo[i] || b->x[i] == p->hi[i] ? " (on its bound)" : "");
 		if (p->x0[i] != s0->x[i]) {
-			sweep_fmt_exact(p->x0[i], v, sizeof v);
+			tl_csv_real_exact(p->x0[i], v, sizeof v);
 			printf("; start clamped from the file's %s", v);
 		}
 		printf("\n");
@@ -259,7 +259,7 @@ print_report(const opt_ctx *c, const tl_opt_problem *p, const tl_opt_result *r)
 					continue;
 				}
 				q = &r->run[k];
-				sweep_fmt_exact(q->x[i], v, sizeof v);
+				tl_csv_real_exact(q->x[i], v, sizeof v);
 				printf("  %s = %s (run %ld): %s ", s->var[i].range.name, v, k,
 				       c->col[c->metric]);
 				if (q->ok)
