@@ -237,7 +237,6 @@ man/%: $(srcdir)/man/%.in Makefile
 	$(AM_V_GEN)$(MKDIR_P) man && \
 	sed -e 's|@PACKAGE_VERSION[@]|$(PACKAGE_VERSION)|g' \
 	    -e 's|@pkgdatadir[@]|$(pkgdatadir)|g' \
-	    -e 's|@PACKAGE_BUGREPORT[@]|$(PACKAGE_BUGREPORT)|g' \
 	    $< > $@.tmp && mv $@.tmp $@
 
 ## ---------------------------------------------------------------

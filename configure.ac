@@ -5,7 +5,7 @@ dnl ---------------------------------------------------------------
 dnl Package
 dnl ---------------------------------------------------------------
 AC_PREREQ([2.69])
-AC_INIT([torsolab], [0.1.0], [https://example.invalid/torsolab/issues], [torsolab])
+AC_INIT([torsolab], [0.1.0], [], [torsolab])
 AC_CONFIG_SRCDIR([src/core/model.c])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_MACRO_DIR([m4])

@@ -226,10 +226,13 @@ identify_print_parameters(const tl_identify *w)
 		const double *theta = w->result[w->best].theta;
 		char sk[32], sc[32];
 		tl_id_format_sd(w->sd[i], sk, sizeof sk);
+		double mgh = w->kgrav[w->pseg[i]];
 		tl_id_format_sd(w->sd[i + 1], sc, sizeof sc);
+		if (mgh == 0)
+			mgh = 0.0;   /* without gravity stiffness: 0, not -0 */
 		printf(" %-5s  %11.5g%s %6.4g-%-7.4g %7.4g  %-9s | %13.5g%s %5.3g-%-7.4g %s\n",
 		       sg->joint, sg->k, tl_id_bound_mark(w, theta, i, 1), sg->k_min, sg->k_max,
-		       w->kgrav[w->pseg[i]], sk, sg->c, tl_id_bound_mark(w, theta, i + 1, 1),
+		       mgh, sk, sg->c, tl_id_bound_mark(w, theta, i + 1, 1),
 		       sg->c_min, sg->c_max, sc);
 	}
 	printf(" (* on a bound, ~ within 1 %% of one; m g h: the gravity term -Kg of the joint,\n"

@@ -293,9 +293,7 @@ print_overview(FILE *fp)
 		"  -V, --version  show the version and exit\n"
 		"\n"
 		"'torsolab help SUBCOMMAND' describes one subcommand.  Files: torsolab-model(5).\n"
-		"Environment: TORSOLAB_DATADIR overrides where shipped data are found.\n"
-		"Report bugs to: %s\n",
-		PACKAGE_BUGREPORT);
+		"Environment: TORSOLAB_DATADIR overrides where shipped data are found.\n");
 }
 
 static void

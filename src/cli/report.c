@@ -93,8 +93,9 @@ mode_name(const tl_damped *d, int i, char buf[32])
 	if (k > 0)
 		snprintf(buf, 32, "model mode %d", k);
 	else
-		snprintf(buf, 32, "a%s %s root", d->mode[i].kind == TL_ROOT_OVERDAMPED ? "n" : "",
-			 tl_root_kind_name(d->mode[i].kind));
+		snprintf(buf, 32, "a%s %s root",
+			 d->mode[i].kind == TL_ROOT_OVERDAMPED || d->mode[i].kind == TL_ROOT_UNSTABLE
+			 ? "n" : "", tl_root_kind_name(d->mode[i].kind));
 	return buf;
 }
 
