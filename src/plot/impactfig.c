@@ -25,18 +25,18 @@
  * is what is drawn (every torsolab CSV writes it; the paper's figures are in
  * the global frame), the T1-frame column only when a file lacks it. */
 const tl_hist_channel_info tl_hist_channels[TL_HIST_NCHANNELS] = {
-	[TL_HIST_T1_AX] = { "t1_ax", "t1_ax_sled", "14a", "T1 x-acceleration", "T1 acceleration, sled x",
+	[TL_HIST_T1_AX] = { "t1_ax", "t1_ax_sled", "14a", "T1 x-acceleration", "T1 accel., sled x",
 			    TL_Q_ACCELERATION, "g", 1.0 / TL_STANDARD_GRAVITY },
 	[TL_HIST_T1_X] = { "t1_x", NULL, "14b", "T1 x displacement", "T1 displacement x",
 			   TL_Q_LENGTH, "mm", M_TO_MM },
 	[TL_HIST_T1_Z] = { "t1_z", NULL, "14c", "T1 z displacement", "T1 displacement z",
 			   TL_Q_LENGTH, "mm", M_TO_MM },
 	[TL_HIST_C1T1_DX] = { "c1_t1_dx", "c1_t1_dx_sled", "15a", "C1-T1 relative displacement",
-			      "C1-T1 displacement, sled x", TL_Q_LENGTH, "mm", M_TO_MM },
+			      "C1-T1 displ., sled x", TL_Q_LENGTH, "mm", M_TO_MM },
 	[TL_HIST_HEAD_TORSO] = { "head_torso_rotation", NULL, "15b", "head-torso relative rotation",
 				 "rotation (+ retraction)", TL_Q_ANGLE, "deg", RAD_TO_DEG },
 	[TL_HIST_C1T1_VX] = { "c1_t1_vx", "c1_t1_vx_sled", "15c", "C1-T1 relative velocity",
-			      "C1-T1 velocity, sled x", TL_Q_VELOCITY, "m/s", 1.0 },
+			      "C1-T1 vel., sled x", TL_Q_VELOCITY, "m/s", 1.0 },
 	[TL_HIST_SLED_AX] = { "sled_ax", NULL, "", "sled acceleration", "sled acceleration x",
 			      TL_Q_ACCELERATION, "g", 1.0 / TL_STANDARD_GRAVITY },
 };
