@@ -210,4 +210,14 @@ expect_status 66 "merge of a missing file"
 run sweep
 expect_status 2 "nothing varied"
 expect_stderr_line "nothing varied" "nothing varied"
+# run 940 of doc/impact-comparison.md's calibration study: the fast settle
+# (30 ms steps, the Newton walk keeping its Jacobian) stalls on it, the slow
+# one it falls back to settles it (impact_settle.c), as before the speed-up
+run sweep --ranges --torso both --design saltelli --base random -n 345 --seed 12 \
+	--shard 940/10005 -j 1
+expect_status 0 "one row of the calibration study"
+checks=$((checks + 1))
+grep -v '^#' "$TMPD/out" | awk -F, 'NR == 2 { exit !($1 == 940 && $NF == "ok") }' ||
+	fail "run 940 settles: $(grep -v '^#' "$TMPD/out" | sed -n 2p | awk -F, '{print $1, $NF}')"
+
 finish

@@ -107,8 +107,8 @@ max_abs(const double *v, int n)
  * y gets the settled state (coordinates, zero velocities and energies,
  * friction states; those of open contacts set to 0).
  */
-tl_status
-impact_settle(tl_impact *w, double *y, tl_error *err)
+static tl_status
+settle_once(tl_impact *w, double *y, double hmax, int keep_jacobian, tl_error *err)
 {
 	const int n = w->n;
 	double *q = y, *fw = y + 2 * n + NENERGY;
@@ -123,7 +123,7 @@ impact_settle(tl_impact *w, double *y, tl_error *err)
 		y[i] = 0.0;
 	w->accel = NULL;
 	w->settling = 1;
-	w->method->set_hmax(w, w->opt.settle_hmax > 0.0 ? w->opt.settle_hmax : SETTLE_H_MAX);
+	w->method->set_hmax(w, hmax);
 	st = w->method->reset(w, y, err);
 	while (st == TL_OK && w->method->t(w) < SETTLE_TIME)
 		st = w->method->step(w, SETTLE_TIME, err);
@@ -206,7 +206,7 @@ impact_settle(tl_impact *w, double *y, tl_error *err)
 		 * phase has not finished) only the direction matters, and one
 		 * Jacobian (2 n evaluations) serves the whole walk; near it,
 		 * a fresh one every iteration gives Newton's quadratic close */
-		have_jac = clipped && step == 1.0;
+		have_jac = keep_jacobian && clipped && step == 1.0;
 		fresh = 0;
 	}
 	if (it > SETTLE_MAX_ITER)
@@ -235,4 +235,26 @@ impact_settle(tl_impact *w, double *y, tl_error *err)
 		w->info.settle_residual = max_abs(qdd, n);
 	}
 	return TL_OK;
+}
+
+/*
+ * Settle the fast way (steps of SETTLE_H_MAX, the Newton walk keeping its
+ * Jacobian); where that fails -- 63 more failures than the slow way in the
+ * 10 005-row calibration study of doc/impact-comparison.md, all soft
+ * combinations whose damped phase ends further from the rest point --
+ * settle again the slow way that was the only one before (the run's 2 ms
+ * steps, a fresh Jacobian every Newton iteration).  A settle_hmax the
+ * caller set is used alone, the fast walk.
+ */
+tl_status
+impact_settle(tl_impact *w, double *y, tl_error *err)
+{
+	tl_status st;
+
+	if (w->opt.settle_hmax > 0.0)
+		return settle_once(w, y, w->opt.settle_hmax, 1, err);
+	st = settle_once(w, y, SETTLE_H_MAX, 1, err);
+	if (st == TL_ERR_NOCONV || st == TL_ERR_SINGULAR)
+		st = settle_once(w, y, impact_hmax(), 0, err);
+	return st;
 }
