@@ -542,72 +542,9 @@ cushion_point(const tl_impact *w, kin *k, const tl_occ_point *p, int j, double p
 }
 
 /*
- * The head restraint of a two_body backrest: the lumped law (below) on the
- * upper frame, which turns by phi + ups about the moving hinge; the
- * reactions' moments about the pivot to *Mb and about the hinge to *Mu.
- */
-static tl_status
-head_restraint_2f(const tl_impact *w, kin *k, int b, double cx, double cz, double cvx,
-		  double cvz, const double *fw, double *dfw, int want_U, double *Mb, double *Mu,
-		  double *U, double *dfoam, double *dfric, kout *out, tl_error *err)
-{
-	const tl_occupant *o = &w->occ;
-	const tl_seat *st = &w->seat;
-	const double om = k->phid + k->upsd;
-	double ax, az, bx, bz, ux, uz, lam, qx, qz, dist, delta;
-
-	impact_upper_point(w, k, w->hax, w->haz, &ax, &az);
-	impact_upper_point(w, k, w->hbx, w->hbz, &bx, &bz);
-	ux = bx - ax;
-	uz = bz - az;
-	lam = ((cx - ax) * ux + (cz - az) * uz) / (ux * ux + uz * uz);
-	lam = fmin(1.0, fmax(0.0, lam));
-	qx = ax + lam * ux;
-	qz = az + lam * uz;
-	dist = hypot(cx - qx, cz - qz);
-	delta = o->occ_R - dist;
-	if (dist > 0.0) {
-		double nx = (cx - qx) / dist, nz = (cz - qz) / dist, Uj = 0.0, Fel, Fn, Ft, vt;
-		double vqx = k->hgvx - om * (qz - k->hgz), vqz = k->hgvz + om * (qx - k->hgx);
-		double pcx = cx - o->occ_R * nx, pcz = cz - o->occ_R * nz;
-		double tx = -nz, tz = nx, deltad;
-		double vpx = cvx - k->om[b] * (pcz - cz), vpz = cvz + k->om[b] * (pcx - cx);
-		double vbx = k->hgvx - om * (pcz - k->hgz), vbz = k->hgvz + om * (pcx - k->hgx);
-
-		vt = (vpx - vbx) * tx + (vpz - vbz) * tz;
-		if (dfw)
-			friction(st, 0.0, vt, fw[o->npoints], &dfw[o->npoints]);
-		if (delta <= 0.0)
-			return TL_OK;
-		Fel = tl_foam_sphere(&st->hr_foam, o->occ_R, delta, want_U ? &Uj : NULL);
-		if (!isfinite(Fel))
-			return tl_error_set(err, TL_ERR_DIVERGED,
-					    "head-restraint foam: non-finite force");
-		deltad = -((cvx - vqx) * nx + (cvz - vqz) * nz);
-		Fn = Fel * (1.0 + st->alpha * deltad);
-		if (Fn < 0.0)
-			Fn = 0.0;
-		Ft = friction(st, Fn, vt, fw[o->npoints], NULL);
-		add_force(k, b, cx, cz, Fn * nx, Fn * nz);
-		add_force(k, b, pcx, pcz, Ft * tx, Ft * tz);
-		*Mb -= cross(qx - w->prx, qz - w->prz, Fn * nx, Fn * nz);
-		*Mb -= cross(pcx - w->prx, pcz - w->prz, Ft * tx, Ft * tz);
-		*Mu -= cross(qx - k->hgx, qz - k->hgz, Fn * nx, Fn * nz);
-		*Mu -= cross(pcx - k->hgx, pcz - k->hgz, Ft * tx, Ft * tz);
-		*U += Uj;
-		*dfoam += (Fn - Fel) * deltad;
-		*dfric -= Ft * vt;
-		if (out) {
-			out->hrF = Fn;
-			out->Pfoam += Fel * deltad;
-		}
-	}
-	return TL_OK;
-}
-
-/*
  * The back of the head (a sphere of radius occ_R about the occiput centre)
- * against the head-restraint pad, the segment A-B carried by the backrest:
+ * against the head-restraint pad, the segment A-B carried by the backrest (by the upper frame of a
+ * two_body backrest, on its sockets):
  * the sphere law F = pi E R delta^2 / t (seat.h) along the normal from the
  * nearest point of A-B, friction at the contact point on the sphere.
  */
@@ -618,23 +555,30 @@ head_restraint(const tl_impact *w, kin *k, const double *fw, double *dfw, int wa
 {
 	const tl_occupant *o = &w->occ;
 	const tl_seat *st = &w->seat;
-	double phid = k->phid;
-	int b = o->head + 1;
+	int b = o->head + 1, upper = w->iu >= 0;
 	double cx, cz, cvx, cvz, ax, az, bx, bz, ux, uz, lam, qx, qz, dist, delta;
-	double cph = k->cph, sph = k->sph;
+	/* the pad's frame: a point (gx, gz) of it, that point's velocity and
+	 * the frame's angular velocity -- the pivot at rest and phi' for the
+	 * lumped backrest, the moving hinge and phi' + ups' for the upper frame */
+	double gx, gz, gvx, gvz, om;
 
 	if (dfw)
 		dfw[o->npoints] = 0.0;
 	impact_body_point(k, b, o->occ_x, o->occ_z, &cx, &cz, &cvx, &cvz);
-	if (w->iu >= 0) {
-		/* two_body: the pad is on the upper frame (its sockets) */
-		return head_restraint_2f(w, k, b, cx, cz, cvx, cvz, fw, dfw, want_U, Mb, Mu, U,
-					 dfoam, dfric, out, err);
+	if (upper) {
+		impact_upper_point(w, k, w->hax, w->haz, &ax, &az);
+		impact_upper_point(w, k, w->hbx, w->hbz, &bx, &bz);
+		gx = k->hgx, gz = k->hgz, gvx = k->hgvx, gvz = k->hgvz;
+		om = k->phid + k->upsd;
+	} else {
+		double cph = k->cph, sph = k->sph;
+		ax = w->prx + cph * w->hax - sph * w->haz;
+		az = w->prz + sph * w->hax + cph * w->haz;
+		bx = w->prx + cph * w->hbx - sph * w->hbz;
+		bz = w->prz + sph * w->hbx + cph * w->hbz;
+		gx = w->prx, gz = w->prz, gvx = 0.0, gvz = 0.0;
+		om = k->phid;
 	}
-	ax = w->prx + cph * w->hax - sph * w->haz;
-	az = w->prz + sph * w->hax + cph * w->haz;
-	bx = w->prx + cph * w->hbx - sph * w->hbz;
-	bz = w->prz + sph * w->hbx + cph * w->hbz;
 	ux = bx - ax;
 	uz = bz - az;
 	lam = ((cx - ax) * ux + (cz - az) * uz) / (ux * ux + uz * uz);
@@ -645,11 +589,11 @@ head_restraint(const tl_impact *w, kin *k, const double *fw, double *dfw, int wa
 	delta = o->occ_R - dist;
 	if (dist > 0.0) {
 		double nx = (cx - qx) / dist, nz = (cz - qz) / dist, Uj = 0.0, Fel, Fn, Ft, vt;
-		double vqx = -phid * (qz - w->prz), vqz = phid * (qx - w->prx);
+		double vqx = gvx - om * (qz - gz), vqz = gvz + om * (qx - gx);
 		double pcx = cx - o->occ_R * nx, pcz = cz - o->occ_R * nz;
 		double tx = -nz, tz = nx, deltad;
 		double vpx = cvx - k->om[b] * (pcz - cz), vpz = cvz + k->om[b] * (pcx - cx);
-		double vbx = -phid * (pcz - w->prz), vbz = phid * (pcx - w->prx);
+		double vbx = gvx - om * (pcz - gz), vbz = gvz + om * (pcx - gx);
 
 		vt = (vpx - vbx) * tx + (vpz - vbz) * tz;
 		if (dfw)
@@ -667,8 +611,14 @@ head_restraint(const tl_impact *w, kin *k, const double *fw, double *dfw, int wa
 		Ft = friction(st, Fn, vt, fw[o->npoints], NULL);
 		add_force(k, b, cx, cz, Fn * nx, Fn * nz);
 		add_force(k, b, pcx, pcz, Ft * tx, Ft * tz);
+		/* the reactions' moments about the pivot, and about the hinge for
+		 * the upper frame */
 		*Mb -= cross(qx - w->prx, qz - w->prz, Fn * nx, Fn * nz);
 		*Mb -= cross(pcx - w->prx, pcz - w->prz, Ft * tx, Ft * tz);
+		if (upper) {
+			*Mu -= cross(qx - gx, qz - gz, Fn * nx, Fn * nz);
+			*Mu -= cross(pcx - gx, pcz - gz, Ft * tx, Ft * tz);
+		}
 		*U += Uj;
 		*dfoam += (Fn - Fel) * deltad;
 		*dfric -= Ft * vt;
