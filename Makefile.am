@@ -48,7 +48,7 @@ src_libtorsolab_a_SOURCES = \
 	src/core/dopri.c src/core/dopri.h \
 	src/core/ark.c src/core/ark.h \
 	src/core/impact.c src/core/impact.h src/core/impact_int.h \
-	src/core/impact_kernel.c src/core/impact_ode.c \
+	src/core/impact_kernel.c src/core/impact_contact.c src/core/impact_ode.c \
 	src/core/impact_settle.c src/core/impact_out.c \
 	src/core/metrics.c src/core/metrics.h \
 	src/core/paper.c src/core/paper.h \

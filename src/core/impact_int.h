@@ -180,6 +180,15 @@ void impact_body_point(const kin *k, int b, double bx, double bz, double *px, do
 void impact_mass_matrix(const tl_impact *w, const kin *k, double *M);
 void impact_upper_point(const tl_impact *w, const kin *k, double x0, double z0, double *x,
 			double *z);
+/* impact_contact.c: a force (fx, fz) at (px, pz) on body b: its force and
+ * moment about the sled origin in k */
+void impact_add_force(kin *k, int b, double px, double pz, double fx, double fz);
+/* impact_contact.c: every contact's forces on the bodies, the reaction
+ * moments on the backrest (*Mb about the pivot, *Mu about a two_body
+ * hinge), elastic energy *U and the foam and friction dissipation rates */
+tl_status impact_contacts(const tl_impact *w, kin *k, const double *fw, double *dfw, double *Mb,
+			  double *Mu, double *U, double *dfoam, double *dfric, kout *out,
+			  tl_error *err);
 double impact_backrest_tangent(const tl_impact *w, const kin *k, double px, double pz,
 			       double vx, double vz, double *vt);
 tl_status impact_kernel(const tl_impact *w, const double *q, const double *qd, const double *fw,
