@@ -3,8 +3,9 @@
  * and never included elsewhere (the public face is impact.h):
  *   impact.c         life cycle (alloc, start, step, run, free), setup of
  *                    the coordinates and the seat geometry, accessors
- *   impact_kernel.c  kinematics, contacts, mass matrix, generalised forces,
- *                    the right-hand side of the first-order system
+ *   impact_kernel.c  kinematics, mass matrix, generalised forces, the
+ *                    right-hand side of the first-order system
+ *   impact_contact.c the contact forces (backrest, cushion, head restraint)
  *   impact_ode.c     the integrators as one method table (ARK with its
  *                    implicit part, Dormand-Prince)
  *   impact_settle.c  settling under gravity (damped dynamics, Newton polish)
