@@ -7,6 +7,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 static int check_failures;
 static int check_count;
@@ -51,6 +52,20 @@ check_abs_(const char *file, int line, const char *what, double got, double want
 	return 1;
 }
 #define CHECK_ABS(what, got, want, tol) check_abs_(__FILE__, __LINE__, what, got, want, tol)
+
+/* A path under the source tree ($top_srcdir, else ".."); two buffers in turn,
+ * so two paths can be used in one call. */
+static inline const char *
+srcpath(const char *rel)
+{
+	static char buf[2][4096];
+	static int k;
+	const char *top = getenv("top_srcdir");
+
+	k ^= 1;
+	snprintf(buf[k], sizeof buf[k], "%s/%s", top ? top : "..", rel);
+	return buf[k];
+}
 
 static inline int
 check_done(const char *name)

@@ -45,18 +45,6 @@
 /* closed-form checks run with a tight integrator tolerance */
 #define TIGHT 1e-9
 
-static const char *
-srcpath(const char *rel)
-{
-	static char buf[2][4096];
-	static int k;
-	const char *top = getenv("top_srcdir");
-
-	k ^= 1;
-	snprintf(buf[k], sizeof buf[k], "%s/%s", top ? top : "..", rel);
-	return buf[k];
-}
-
 static double
 pulse_fn(const void *p, double t)
 {

@@ -17,18 +17,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *
-srcpath(const char *rel)
-{
-	static char buf[2][4096];
-	static int k;
-	const char *top = getenv("top_srcdir");
-
-	k ^= 1;
-	snprintf(buf[k], sizeof buf[k], "%s/%s", top ? top : "..", rel);
-	return buf[k];
-}
-
 #define MAXREFS 1024
 
 /* A value inside the row's bounds and not the current one (SI). */

@@ -16,18 +16,6 @@
 #include <string.h>
 #include <unistd.h>
 
-static const char *
-srcpath(const char *rel)
-{
-	static char buf[2][4096];
-	static int k;
-	const char *top = getenv("top_srcdir");
-
-	k ^= 1;
-	snprintf(buf[k], sizeof buf[k], "%s/%s", top ? top : "..", rel);
-	return buf[k];
-}
-
 static void
 test_shipped_file(tl_ranges *rg, tl_seat *s, tl_model *m, const char *ranges)
 {
