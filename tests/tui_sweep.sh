@@ -84,7 +84,7 @@ keys + + + + +
 expect_screen "of 321, " "five + make 321 points" 10
 expect_screen "running point" "the long sweep runs"
 keys Tab
-expect_screen "page 2/10: metrics 1-4 of 35" "Tab turns the page while the sweep runs"
+expect_screen "page 2/10: metrics 1-4 of " "Tab turns the page while the sweep runs"
 expect_screen "running point" "the sweep still runs after the key"
 keys Tab
 expect_screen "page 3/10" "a second page turn while it runs"

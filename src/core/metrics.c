@@ -331,6 +331,20 @@ compute(const tl_impact *w, int raw, tl_impact_metrics *m, tl_error *err)
 		st = tl_crit_rebound(a, NULL, (size_t)ns, dt, m->thrc.t_start, &m->rebound, err);
 		m->have_rebound = st == TL_OK;
 	}
+	/* the head-torso rotation of the loading phase, up to T-HRC end (the
+	 * window of NIC): the whole run's maximum can come in the rebound, after
+	 * the head has left the restraint (the default torso's 90 deg at 213 ms,
+	 * doc/impact-comparison.md) */
+	m->rot_max_loading = NAN;
+	if (st == TL_OK && m->thrc.contact && (st = GET("head_torso_rotation", a)) == TL_OK) {
+		long n_end = (long)floor(m->thrc.t_end / dt) + 1;
+		if (n_end > ns)
+			n_end = ns;
+		m->rot_max_loading = -HUGE_VAL;
+		for (long i = 0; i < n_end; i++)
+			if (a[i] > m->rot_max_loading)
+				m->rot_max_loading = a[i];
+	}
 #undef EXT
 #undef EXT_IN
 #undef GET
@@ -406,6 +420,7 @@ GETTER(g_c1t1sv, m->c1t1_sled_vx_max)
 GETTER(g_c1t1sv_min, m->c1t1_sled_vx_min)
 GETTER(g_rot_max, m->rot_max)
 GETTER(g_rot_min, m->rot_min)
+GETTER(g_rot_max_loading, m->rot_max_loading)
 GETTER(g_torso_rot, m->torso_rot_max)
 GETTER(g_nic, m->nic.max)
 GETTER(g_nkm, m->nkm.max)
@@ -457,6 +472,8 @@ const tl_metric_def tl_metric_defs[] = {
 	{ "c1_t1_vx_min", "m/s", "C1-T1 velocity in the T1 frame, min", g_c1t1v_min, 1, TL_METRIC_M_S },
 	{ "head_torso_rotation_max", "deg", "head-torso rotation, max (+ retraction/flexion)",
 	  g_rot_max, 0, TL_METRIC_DEG },
+	{ "head_torso_rot_max_thrc", "deg", "  its max up to T-HRC end (the loading phase)",
+	  g_rot_max_loading, 0, TL_METRIC_DEG },
 	{ "head_torso_rotation_min", "deg", "head-torso rotation, min (- extension)", g_rot_min,
 	  0, TL_METRIC_DEG },
 	{ "torso_rot_max", "deg", "upper torso (T1) rotation rearward, max", g_torso_rot, 0,

@@ -91,6 +91,7 @@ typedef struct tl_impact_metrics {
 	double c1t1_sled_vx_max, c1t1_sled_vx_t;   /* m/s, s (rearward +) */
 	double c1t1_sled_vx_min;       /* m/s */
 	double rot_max, rot_max_t;     /* head-torso rotation, deg, s */
+	double rot_max_loading;        /* its max up to T-HRC end, deg (NaN: no contact) */
 	double rot_min, rot_min_t;
 	tl_rot_pattern rot_pattern;
 	double rot_first_t;            /* time of the first excursion, s */
