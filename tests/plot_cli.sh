@@ -192,6 +192,10 @@ expect 0 "saltelli sweep" -- "$TORSOLAB" sweep --design saltelli -n 4 --vary bac
 	--vary friction -j 1 -o sal.csv
 expect 0 "plot sweep --tornado --ascii" -- "$TORSOLAB" plot sweep sal.csv --tornado --ascii
 ok; grep -q 'total Sobol index ST' out.txt || fail "tornado: no x-axis title"
+# the values' names label the y axis (each at its bar: a tick '+' after the name)
+for v in backset friction; do
+	ok; grep -q "^ *$v+" out.txt || fail "tornado: '$v' does not label the y axis"
+done
 "$TORSOLAB" sweep --analyse sal.csv > analyse.txt 2>&1
 for v in backset friction; do
 	ok
@@ -200,6 +204,9 @@ for v in backset friction; do
 	grep -q "$v ST=$st " out.txt ||
 		fail "tornado: $v's ST is not sweep --analyse's $st: $(grep "$v ST" out.txt)"
 done
+expect 0 "plot sweep --tornado --script" -- "$TORSOLAB" plot sweep sal.csv --tornado --script tor
+ok; grep -q "^set ytics ('backset' 1, 'friction' 2)\|^set ytics ('friction' 1, 'backset' 2)" tor/*.gp ||
+	fail "tornado script: no ytics with the names: $(grep ytics tor/*.gp | head -3)"
 
 # ---- plot sweep --map: a metric over two values of a grid ----
 expect 0 "grid sweep of two values" -- "$TORSOLAB" sweep --vary backset --vary friction \

@@ -616,6 +616,13 @@ test_sweep_tornado(void)
 		CHECK(want[0].st > want[1].st, "a matters more than b");
 		/* two series per value (bar, whisker); the largest (a) on top, its bar to ST */
 		CHECK(p->nseries == 4, "%d series", p->nseries);
+		/* the values' names on the y axis at their bars' heights: b at 1, a at 2 */
+		CHECK(p->y.ncat == 2 && strcmp(p->y.cat[0], "b") == 0 && strcmp(p->y.cat[1], "a") == 0,
+		      "y axis names: %d '%s' '%s'", p->y.ncat, p->y.cat[0], p->y.cat[1]);
+		if (p->nseries == 4)
+			CHECK(p->series[0].y[0] + 0.5 > 2 && p->series[0].y[0] < 2 &&
+			      p->series[2].y[0] < 1, "a's bar at 2, b's at 1 (%g, %g)",
+			      p->series[0].y[0], p->series[2].y[0]);
 		if (p->nseries == 4) {
 			CHECK(strncmp(p->series[0].label, "a ST=", 5) == 0, "top bar '%s'",
 			      p->series[0].label);

@@ -261,14 +261,25 @@ fit_y_labels(plot_area *a, const tl_panel *p, int x0, int w, int *ylw, double *y
 		a->yhi = ry1;
 		if (p->equal_aspect && !a->xlog && !a->ylog)
 			equal_aspect(a);
-		nyt = tl_axis_ticks(a->ylog ? pow(10, a->ylo) : a->ylo,
-				    a->ylog ? pow(10, a->yhi) : a->yhi, a->ylog, target, yt,
-				    MAX_TICKS, ystep);
-		for (int i = 0; i < nyt; i++) {
-			tl_axis_tick_label(yt[i], *ystep, a->ylog, ylab[i], TICK_LABEL_MAX);
+		if (p->y.ncat > 0) {
+			/* a category axis: its names at 1, 2, ... (inside the range) */
+			nyt = 0;
+			*ystep = 1;
+			for (int i = 1; i <= p->y.ncat && nyt < MAX_TICKS; i++)
+				if (i >= a->ylo && i <= a->yhi) {
+					yt[nyt] = i;
+					snprintf(ylab[nyt++], TICK_LABEL_MAX, "%s", p->y.cat[i - 1]);
+				}
+		} else {
+			nyt = tl_axis_ticks(a->ylog ? pow(10, a->ylo) : a->ylo,
+					    a->ylog ? pow(10, a->yhi) : a->yhi, a->ylog, target, yt,
+					    MAX_TICKS, ystep);
+			for (int i = 0; i < nyt; i++)
+				tl_axis_tick_label(yt[i], *ystep, a->ylog, ylab[i], TICK_LABEL_MAX);
+		}
+		for (int i = 0; i < nyt; i++)
 			if ((int)strlen(ylab[i]) > neww)
 				neww = (int)strlen(ylab[i]);
-		}
 		if (neww <= (*ylw) && (pass > 0 || neww == (*ylw)))
 			break;
 		(*ylw) = neww;

@@ -59,12 +59,19 @@ typedef struct tl_series {
 	int dash;                     /* 0 solid, 1 dashed, 2 dotted, 3 dash-dot */
 } tl_series;
 
+#define TL_FIG_MAX_CATS 40       /* named positions of a category axis */
+#define TL_FIG_CAT_MAX 32        /* bytes of one name */
+
 typedef struct tl_axis {
 	char label[TL_FIG_TEXT_MAX];  /* "frequency" */
 	char unit[TL_FIG_TEXT_MAX];   /* "Hz" ("" for dimensionless) */
 	int log;                      /* 1: log10 scale; values <= 0 are not drawn */
 	int fixed;                    /* 1: [min, max] as given; 0: from the data */
 	double min, max;
+	/* a category axis (ncat > 0): the ticks are 1, 2, ..., ncat, labelled
+	 * cat[0], cat[1], ... (a tornado's values), instead of numbers */
+	int ncat;
+	char cat[TL_FIG_MAX_CATS][TL_FIG_CAT_MAX];
 } tl_axis;
 
 typedef struct tl_marker {

@@ -346,6 +346,19 @@ write_axes(tl_strbuf *b, const tl_panel *p, int animated)
 			tl_strbuf_addf(b, "%s\"%g\" %.10g", k ? ", " : "", t[k], t[k]);
 		tl_strbuf_addf(b, ")\n");
 	}
+	for (int ax = 0; ax < 2; ax++) {
+		/* a category axis: its names at 1, 2, ... */
+		const tl_axis *a = ax == 0 ? &p->x : &p->y;
+		if (a->ncat <= 0)
+			continue;
+		tl_strbuf_addf(b, "set %ctics (", ax == 0 ? 'x' : 'y');
+		for (int k = 0; k < a->ncat; k++) {
+			tl_strbuf_addf(b, "%s", k ? ", " : "");
+			add_quoted(b, a->cat[k]);
+			tl_strbuf_addf(b, " %d", k + 1);
+		}
+		tl_strbuf_addf(b, ")\n");
+	}
 	if (p->equal_aspect) {
 		/* narrow panels: about EQUAL_ASPECT_XTICS x ticks, so labels do not collide */
 		double lo, hi, t[16], step;
@@ -359,7 +372,12 @@ write_axes(tl_strbuf *b, const tl_panel *p, int animated)
 			tl_strbuf_addf(b, "set xtics autofreq\n");
 		/* fixed side margins (characters): stacked panels share their x
 		 * alignment, so marker lines line up from panel to panel */
-		tl_strbuf_addf(b, "set lmargin %d\nset rmargin %d\n", GP_LMARGIN, GP_RMARGIN);
+		int lm = GP_LMARGIN;
+		/* a category y axis: room for its longest name (and the tick) */
+		for (int k = 0; k < p->y.ncat; k++)
+			if ((int)strlen(p->y.cat[k]) + 3 > lm)
+				lm = (int)strlen(p->y.cat[k]) + 3;
+		tl_strbuf_addf(b, "set lmargin %d\nset rmargin %d\n", lm, GP_RMARGIN);
 	}
 	if (p->x.fixed || animated) {
 		double lo, hi;

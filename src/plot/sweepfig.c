@@ -471,7 +471,12 @@ tl_sweepfig_tornado(const tl_sweep_table *t, const char *metric, int nboot, uint
 		goto fail;
 	tl_axis_set(&p->x, "total Sobol index ST", "");
 	p->legend_pos = TL_LEGEND_BOTTOM_RIGHT;   /* the shortest bars are at the bottom */
-	tl_axis_set(&p->y, "rank (1: least)", "");
+	tl_axis_set(&p->y, "", "");
+	/* the values' names on the y axis, the least at the bottom (yc = k - rank) */
+	p->y.ncat = k < TL_FIG_MAX_CATS ? k : TL_FIG_MAX_CATS;
+	for (int rank = 0; rank < k; rank++)
+		if (k - rank <= TL_FIG_MAX_CATS)
+			snprintf(p->y.cat[k - rank - 1], TL_FIG_CAT_MAX, "%s", t->name[1 + order[rank]]);
 	for (int i = 0; i < k; i++) {
 		if (ix[i].st_hi > xmax && isfinite(ix[i].st_hi))
 			xmax = ix[i].st_hi;
