@@ -172,7 +172,6 @@ struct tl_lesson {
 struct tl_lesson_run {
 	const tl_lesson *l;
 	tl_expr_state *cur, *base, *scratch, *alt, *origin;
-	tl_expr_state *prev;    /* the state before the last update: what an edit changed */
 	tl_seat seat;           /* the working seat (edits and the application change it) */
 	int task;
 	int tries[TL_LESSON_MAX_TASKS];

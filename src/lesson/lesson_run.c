@@ -138,8 +138,7 @@ tl_lesson_run_alloc(const tl_lesson *l, tl_lesson_run **out, tl_error *err)
 	    (st = tl_expr_state_alloc(&l->grid, l->exc, &r->base, err)) != TL_OK ||
 	    (st = tl_expr_state_alloc(&l->grid, l->exc, &r->scratch, err)) != TL_OK ||
 	    (st = tl_expr_state_alloc(&l->grid, l->exc, &r->alt, err)) != TL_OK ||
-	    (st = tl_expr_state_alloc(&l->grid, l->exc, &r->origin, err)) != TL_OK ||
-	    (st = tl_expr_state_alloc(&l->grid, l->exc, &r->prev, err)) != TL_OK) {
+	    (st = tl_expr_state_alloc(&l->grid, l->exc, &r->origin, err)) != TL_OK) {
 		tl_lesson_run_free(r);
 		return st;
 	}
@@ -164,7 +163,6 @@ tl_lesson_run_free(tl_lesson_run *run)
 	tl_expr_state_free(run->scratch);
 	tl_expr_state_free(run->alt);
 	tl_expr_state_free(run->origin);
-	tl_expr_state_free(run->prev);
 	free(run);
 }
 
@@ -192,6 +190,9 @@ lesson_set_state(tl_lesson_run *run, tl_expr_state *st, const tl_model *m, tl_gr
 	return tl_expr_state_set(st, m, g);
 }
 
+static double effective_gravity(const tl_expr_state *s);
+static int first_change(const ltask *t, const tl_model *b, double gb, const tl_seat *sb,
+			const tl_model *c, double gc, const tl_seat *sc, tl_task_result *res);
 static int forbidden_change(const tl_lesson *l, const ltask *t, const tl_expr_state *base,
 			    const tl_expr_state *cur, tl_task_result *res);
 
@@ -205,16 +206,24 @@ tl_lesson_update(tl_lesson_run *run, const tl_model *m, tl_gravity_mode g)
 {
 	static const ltask nothing = { .has_change = 1 };   /* a rule that allows no change */
 	tl_task_result res;
+	int edited = 0;
 	tl_status st;
 
-	tl_expr_state_copy(run->prev, run->cur);
+	/* what the update changes: the live state's values against the new ones
+	 * (the seat: tl_lesson_set_seat has put the new one in run->seat) */
+	if (run->task >= 0) {
+		memset(&res, 0, sizeof res);
+		edited = first_change(&nothing, &run->cur->model, effective_gravity(run->cur),
+				      run->cur->have_seat ? &run->cur->seat : NULL, m,
+				      tl_linear_gravity(m, g), run->l->have_seat ? &run->seat : NULL,
+				      &res);
+	}
 	st = lesson_set_state(run, run->cur, m, g);
 	if (run->task >= 0) {
 		memset(&res, 0, sizeof res);
 		if (!forbidden_change(run->l, &nothing, run->base, run->cur, &res))
 			run->edits[run->task] = 0;
-		else if ((memset(&res, 0, sizeof res),
-			  forbidden_change(run->l, &nothing, run->prev, run->cur, &res)))
+		else if (edited)
 			run->edits[run->task]++;
 	}
 	return st;
@@ -336,27 +345,23 @@ effective_gravity(const tl_expr_state *s)
 }
 
 /*
- * The first parameter that differs between base and cur and that task t
- * does not allow; 0 if none.
+ * The first parameter that differs between the values (b, gb, sb) and
+ * (c, gc, sc) -- a model, its effective gravity, its seat or NULL -- and
+ * that task t does not allow; 0 if none.
  */
 static int
-forbidden_change(const tl_lesson *l, const ltask *t, const tl_expr_state *base,
-		 const tl_expr_state *cur, tl_task_result *res)
+first_change(const ltask *t, const tl_model *b, double gb, const tl_seat *sb,
+	     const tl_model *c, double gc, const tl_seat *sc, tl_task_result *res)
 {
-	const tl_model *b = &base->model, *c = &cur->model;
-
-	(void)l;
 	if (!t->has_change)
 		return 0;
-	if (differs(effective_gravity(base), effective_gravity(cur)) &&
-	    !lesson_task_allows(t, b, -1, NULL)) {
+	if (differs(gb, gc) && !lesson_task_allows(t, b, -1, NULL)) {
 		snprintf(res->changed, sizeof res->changed, "gravity");
-		res->changed_from = effective_gravity(base);
-		res->changed_to = effective_gravity(cur);
+		res->changed_from = gb;
+		res->changed_to = gc;
 		return 1;
 	}
-	if (base->have_seat && cur->have_seat) {
-		const tl_seat *sb = &base->seat, *sc = &cur->seat;
+	if (sb && sc) {
 		for (size_t k = 0; k < tl_seat_nsections; k++) {
 			const tl_seat_section *ss = &tl_seat_sections[k];
 			int zones = ss->type == NULL ? sb->nzones : 1;
@@ -395,6 +400,17 @@ forbidden_change(const tl_lesson *l, const ltask *t, const tl_expr_state *base,
 			}
 		}
 	return 0;
+}
+
+/* first_change between two states (their models, effective gravities, seats). */
+static int
+forbidden_change(const tl_lesson *l, const ltask *t, const tl_expr_state *base,
+		 const tl_expr_state *cur, tl_task_result *res)
+{
+	(void)l;
+	return first_change(t, &base->model, effective_gravity(base),
+			    base->have_seat ? &base->seat : NULL, &cur->model,
+			    effective_gravity(cur), cur->have_seat ? &cur->seat : NULL, res);
 }
 
 static const char *const op_text[] = { [OP_EQ] = "", [OP_LT] = "< ", [OP_GT] = "> ",
