@@ -290,12 +290,29 @@ compute(const tl_impact *w, int raw, tl_impact_metrics *m, tl_error *err)
 		m->c1t1_sled_vx_t = e.t_max;
 		m->c1t1_sled_vx_min = e.min;
 	}
+	/* T-HRC before the rotation: the rotation's loading-phase maximum reads it */
+	if (HAVE("f_head_restraint") && (st = GET("f_head_restraint", a)) == TL_OK)
+		st = tl_crit_thrc(a, (size_t)ns, dt, TL_THRC_THRESHOLD, &m->thrc, err);
+	m->rot_max_loading = NAN;
 	if (st == TL_OK && (st = EXT("head_torso_rotation")) == TL_OK) {
 		m->rot_max = e.max;
 		m->rot_max_t = e.t_max;
 		m->rot_min = e.min;
 		m->rot_min_t = e.t_min;
 		pattern(a, ns, dt, m);
+		/* the head-torso rotation of the loading phase, up to T-HRC end
+		 * (the window of NIC): the whole run's maximum can come in the
+		 * rebound, after the head has left the restraint (the default
+		 * torso's 90 deg at 213 ms, doc/impact-comparison.md) */
+		if (m->thrc.contact) {
+			long n_end = (long)floor(m->thrc.t_end / dt) + 1;
+			if (n_end > ns)
+				n_end = ns;
+			m->rot_max_loading = -HUGE_VAL;
+			for (long i = 0; i < n_end; i++)
+				if (a[i] > m->rot_max_loading)
+					m->rot_max_loading = a[i];
+		}
 	}
 	if (st == TL_OK && (st = EXT("torso_rot")) == TL_OK)
 		m->torso_rot_max = e.max;
@@ -317,8 +334,6 @@ compute(const tl_impact *w, int raw, tl_impact_metrics *m, tl_error *err)
 		m->neck_my_max = e.max;
 		m->neck_my_min = e.min;
 	}
-	if (HAVE("f_head_restraint") && (st = GET("f_head_restraint", a)) == TL_OK)
-		st = tl_crit_thrc(a, (size_t)ns, dt, TL_THRC_THRESHOLD, &m->thrc, err);
 	/* t1 and, below, fx and my hold their filtered channels from above:
 	 * every figure before these has succeeded (st) */
 	if (HAVE("t1_ax") && HAVE("head_ax") && (st = GET("head_ax", a)) == TL_OK)
@@ -330,20 +345,6 @@ compute(const tl_impact *w, int raw, tl_impact_metrics *m, tl_error *err)
 	if (st == TL_OK && m->thrc.contact && (st = GET("head_vx", a)) == TL_OK) {
 		st = tl_crit_rebound(a, NULL, (size_t)ns, dt, m->thrc.t_start, &m->rebound, err);
 		m->have_rebound = st == TL_OK;
-	}
-	/* the head-torso rotation of the loading phase, up to T-HRC end (the
-	 * window of NIC): the whole run's maximum can come in the rebound, after
-	 * the head has left the restraint (the default torso's 90 deg at 213 ms,
-	 * doc/impact-comparison.md) */
-	m->rot_max_loading = NAN;
-	if (st == TL_OK && m->thrc.contact && (st = GET("head_torso_rotation", a)) == TL_OK) {
-		long n_end = (long)floor(m->thrc.t_end / dt) + 1;
-		if (n_end > ns)
-			n_end = ns;
-		m->rot_max_loading = -HUGE_VAL;
-		for (long i = 0; i < n_end; i++)
-			if (a[i] > m->rot_max_loading)
-				m->rot_max_loading = a[i];
 	}
 #undef EXT
 #undef EXT_IN
