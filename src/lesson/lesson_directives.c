@@ -13,7 +13,9 @@
 #include "lesson_int.h"
 
 #include <ctype.h>
+#include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
@@ -497,5 +499,31 @@ lesson_parse_change(lparser *p, ltask *t, const char *rest)
 		}
 		t->pat[t->npat++] = pt;
 	}
+	return TL_OK;
+}
+
+/* @budget N: the edits task t allows before its goals no longer count (1 to 99). */
+tl_status
+lesson_parse_budget(lparser *p, ltask *t, const char *rest)
+{
+	char *end;
+	long n;
+
+	if (t->budget)
+		return lesson_parse_error(p, TL_ERR_SYNTAX, "a second @budget in one task");
+	if (p->at != W_TASK)
+		return lesson_parse_error(p, TL_ERR_SYNTAX,
+					  "@budget belongs in a task's text (before @done and "
+					  "@solution)");
+	errno = 0;
+	n = strtol(rest, &end, 10);
+	while (*end == ' ' || *end == '\t')
+		end++;
+	if (end == rest || *end != '\0' || errno || n < 1 || n > 99)
+		return lesson_parse_error(p, TL_ERR_SYNTAX,
+					  "@budget N: a whole number of edits from 1 to 99, not "
+					  "'%.40s'", rest);
+	t->budget = (int)n;
+	t->budget_line = p->line;
 	return TL_OK;
 }

@@ -220,6 +220,8 @@ tl_status lesson_parse_change(lparser *p, ltask *t, const char *rest);
 tl_status lesson_parse_claim(lparser *p, claims *cs, const char *rest);
 /* @predict "QUESTION" A|B: A if COND, or @predict "QUESTION" number: EXPR within TOL[%] */
 tl_status lesson_parse_predict(lparser *p, ltask *t, const char *rest);
+/* @budget N */
+tl_status lesson_parse_budget(lparser *p, ltask *t, const char *rest);
 
 /* ------------------------------------------------------------------ */
 /* Running (lesson_run.c, lesson_solve.c)                             */

@@ -23,7 +23,6 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <errno.h>
 #include <string.h>
 
 int
@@ -338,28 +337,8 @@ task_directive(lparser *p, ltask *t, const char *word, const char *rest)
 		return lesson_parse_change(p, t, rest);
 	if (strcmp(word, "predict") == 0)
 		return lesson_parse_predict(p, t, rest);
-	if (strcmp(word, "budget") == 0) {
-		/* @budget N: the edits the task allows before its goals no longer count */
-		char *end;
-		long n;
-		if (t->budget)
-			return lesson_parse_error(p, TL_ERR_SYNTAX, "a second @budget in one task");
-		if (p->at != W_TASK)
-			return lesson_parse_error(p, TL_ERR_SYNTAX,
-						  "@budget belongs in a task's text (before @done and "
-						  "@solution)");
-		errno = 0;
-		n = strtol(rest, &end, 10);
-		while (*end == ' ' || *end == '\t')
-			end++;
-		if (end == rest || *end != '\0' || errno || n < 1 || n > 99)
-			return lesson_parse_error(p, TL_ERR_SYNTAX,
-						  "@budget N: a whole number of edits from 1 to 99, not "
-						  "'%.40s'", rest);
-		t->budget = (int)n;
-		t->budget_line = p->line;
-		return TL_OK;
-	}
+	if (strcmp(word, "budget") == 0)
+		return lesson_parse_budget(p, t, rest);
 	if (strcmp(word, "hint") == 0) {
 		text *h;
 		if (*rest == '\0')
