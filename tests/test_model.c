@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 /* Line numbers below refer to this text. */
@@ -295,6 +296,25 @@ test_format_and_save(void)
 	CHECK(tl_model_read(path, &back, &err) == TL_OK && back.seg[0].m == 11.5,
 	      "failed save damaged the file");
 	CHECK(!tl_file_exists(path2), "temporary file left");
+	/* the file the model was read from turned into a FIFO: the save takes
+	 * no template from it (tl_file_save_formatted reads it as a regular
+	 * file only), so it neither blocks nor fails, and writes a file that
+	 * reads back as the model */
+	{
+		char fifo[sizeof dir + 16], out[sizeof dir + 16];
+		snprintf(fifo, sizeof fifo, "%s/fifo.ini", dir);
+		snprintf(out, sizeof out, "%s/out.ini", dir);
+		CHECK(mkfifo(fifo, 0600) == 0, "mkfifo");
+		m.seg[0].m = 11.5;
+		snprintf(m.path, sizeof m.path, "%s", fifo);
+		CHECK(tl_model_save(&m, out, 0, &err) == TL_OK, "save with a FIFO as template: %s",
+		      err.text);
+		CHECK(tl_model_read(out, &back, &err) == TL_OK && back.seg[0].m == 11.5 &&
+		      back.nseg == m.nseg, "saved over a FIFO's path: does not read back");
+		m.path[0] = '\0';
+		unlink(fifo);
+		unlink(out);
+	}
 	/* no temporaries left in the directory */
 	{
 		char cmd[300];

@@ -282,6 +282,27 @@ tl_file_read_regular(const char *path, char **buf, size_t *len, tl_error *err)
 	return read_stream(fp, path, buf, len, err);
 }
 
+tl_status
+tl_file_save_formatted(const void *obj, tl_format_fn format, const char *template_path,
+		       const char *path, int overwrite, tl_error *err)
+{
+	char *tpl = NULL, *text;
+	size_t len;
+	tl_error ignored;
+	tl_status st;
+
+	if (template_path && template_path[0] &&
+	    tl_file_read_regular(template_path, &tpl, &len, &ignored) != TL_OK)
+		tpl = NULL;
+	st = format(obj, tpl, &text, err);
+	free(tpl);
+	if (st != TL_OK)
+		return st;
+	st = tl_file_write_atomic(path, text, strlen(text), overwrite, err);
+	free(text);
+	return st;
+}
+
 /* 1 when name is base TL_FILE_TMP_SUFFIX and mkstemp's six letters or digits. */
 static int
 is_own_temporary(const char *name, const char *base)

@@ -49,6 +49,25 @@ tl_status tl_file_write_atomic(const char *path, const char *data, size_t len, i
  */
 tl_status tl_file_read_regular(const char *path, char **buf, size_t *len, tl_error *err);
 
+/*
+ * A formatter of an object's file text: over template_text (the file the
+ * object was read from, its comments and order kept) or fresh when it is
+ * NULL; *out malloc'ed.  tl_model_format and tl_seat_format, through an
+ * adapter each.
+ */
+typedef tl_status (*tl_format_fn)(const void *obj, const char *template_text, char **out,
+				  tl_error *err);
+
+/*
+ * Save obj to path atomically (tl_file_write_atomic's rules) in the text
+ * format gives it over the file at template_path (NULL or "": none; a
+ * template that cannot be read as a regular file, tl_file_read_regular, is
+ * taken as none, so a FIFO there cannot block a save).  The one save path of
+ * models and seats.
+ */
+tl_status tl_file_save_formatted(const void *obj, tl_format_fn format, const char *template_path,
+				 const char *path, int overwrite, tl_error *err);
+
 /* The text of the error for a taken name ("PATH: exists (not overwritten)"). */
 #define TL_FILE_EXISTS_TEXT "exists (not overwritten)"
 

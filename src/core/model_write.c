@@ -465,24 +465,18 @@ done:
 	return st;
 }
 
+static tl_status
+format_model(const void *m, const char *template_text, char **out, tl_error *err)
+{
+	return tl_model_format(m, template_text, out, err);
+}
+
 tl_status
 tl_model_save(const tl_model *m, const char *path, int overwrite, tl_error *err)
 {
-	char *tpl = NULL, *text;
-	size_t len;
-	tl_status st;
-	tl_error ignored;
+	tl_status st = tl_model_validate(m, err);
 
-	st = tl_model_validate(m, err);
 	if (st != TL_OK)
 		return st;
-	if (m->path[0] != '\0' && tl_file_read(m->path, &tpl, &len, &ignored) != TL_OK)
-		tpl = NULL;
-	st = tl_model_format(m, tpl, &text, err);
-	free(tpl);
-	if (st != TL_OK)
-		return st;
-	st = tl_file_write_atomic(path, text, strlen(text), overwrite, err);
-	free(text);
-	return st;
+	return tl_file_save_formatted(m, format_model, m->path, path, overwrite, err);
 }

@@ -305,21 +305,14 @@ tl_seat_format(const tl_seat *s, const char *template_text, char **out, tl_error
 	return TL_OK;
 }
 
+static tl_status
+format_seat(const void *s, const char *template_text, char **out, tl_error *err)
+{
+	return tl_seat_format(s, template_text, out, err);
+}
+
 tl_status
 tl_seat_save(const tl_seat *s, const char *path, int overwrite, tl_error *err)
 {
-	char *tpl = NULL, *text;
-	size_t len;
-	tl_error ignored;
-	tl_status st;
-
-	if (s->path[0] && tl_file_read_regular(s->path, &tpl, &len, &ignored) != TL_OK)
-		tpl = NULL;
-	st = tl_seat_format(s, tpl, &text, err);
-	free(tpl);
-	if (st != TL_OK)
-		return st;
-	st = tl_file_write_atomic(path, text, strlen(text), overwrite, err);
-	free(text);
-	return st;
+	return tl_file_save_formatted(s, format_seat, s->path, path, overwrite, err);
 }
