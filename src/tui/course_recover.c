@@ -176,48 +176,36 @@ split_value(const char *v, char *name, size_t size, double *x)
 	return 0;
 }
 
-struct model_ctx {
+/*
+ * One recorded value (NAME VALUE, the names model_diff and seat_diff wrote)
+ * set on the model or the seat of ctx, read by the one parser of names
+ * (paramref.h): a model context takes the model's and its segments' names,
+ * a seat context the seat.* ones; anything else counts as bad.
+ */
+struct value_ctx {
 	tl_model *m;
-	int bad;
-};
-
-static void
-set_model_value(void *ctx, const char *v)
-{
-	struct model_ctx *mc = ctx;
-	char name[3 * TL_NAME_MAX];
-	tl_paramref ref;
-	double x;
-
-	/* the names model_diff wrote, read by the one parser of names (paramref.h) */
-	if (split_value(v, name, sizeof name, &x) != 0 ||
-	    tl_paramref_parse(name, mc->m, NULL, &ref, NULL) != TL_OK ||
-	    (ref.kind != TL_PREF_MODEL && ref.kind != TL_PREF_SEGMENT)) {
-		mc->bad++;
-		return;
-	}
-	tl_paramref_set(&ref, mc->m, NULL, NULL, x);
-}
-
-struct seat_ctx {
 	tl_seat *s;
 	int bad;
 };
 
 static void
-set_seat_value(void *ctx, const char *v)
+set_value(void *ctx, const char *v)
 {
-	struct seat_ctx *sc = ctx;
+	struct value_ctx *vc = ctx;
 	char name[3 * TL_NAME_MAX];
 	tl_paramref ref;
 	double x;
+	int ok;
 
-	if (split_value(v, name, sizeof name, &x) != 0 || strncmp(name, "seat.", 5) != 0 ||
-	    tl_paramref_parse(name, NULL, sc->s, &ref, NULL) != TL_OK) {
-		sc->bad++;
+	ok = split_value(v, name, sizeof name, &x) == 0 &&
+	     (vc->m != NULL || strncmp(name, "seat.", 5) == 0) &&
+	     tl_paramref_parse(name, vc->m, vc->s, &ref, NULL) == TL_OK &&
+	     (vc->m == NULL || ref.kind == TL_PREF_MODEL || ref.kind == TL_PREF_SEGMENT);
+	if (!ok) {
+		vc->bad++;
 		return;
 	}
-	tl_paramref_set(&ref, NULL, sc->s, NULL, x);
+	tl_paramref_set(&ref, vc->m, vc->s, NULL, x);
 }
 
 int
@@ -240,9 +228,9 @@ tui_recovery_seat(tui_app *app, const char *path, tl_error *err)
 		return -1;
 	}
 	{
-		struct seat_ctx cur = { &app->seat, 0 };
+		struct value_ctx cur = { NULL, &app->seat, 0 };
 		app->seat = file;
-		each_tag(text, RECOVERY_WORKING_SEAT, set_seat_value, &cur);
+		each_tag(text, RECOVERY_WORKING_SEAT, set_value, &cur);
 		free(text);
 		if (cur.bad) {
 			app->seat = app->seat_file;
@@ -290,16 +278,16 @@ tui_course_recover(tui_app *app, const char *path, tl_error *err)
 	if (task < 1 || task > tl_lesson_ntasks(c->l))
 		task = 1;
 	{
-		struct model_ctx mc = { &pre, 0 };
-		struct seat_ctx cur = { &app->seat, 0 }, start = { &c->pre_seat, 0 };
+		struct value_ctx mc = { &pre, NULL, 0 };
+		struct value_ctx cur = { NULL, &app->seat, 0 }, start = { NULL, &c->pre_seat, 0 };
 		tl_error e2;
 		/* the task's starting state: the edits, less what changed since it began */
 		pre = rec;
-		each_tag(text, RECOVERY_START, set_model_value, &mc);
+		each_tag(text, RECOVERY_START, set_value, &mc);
 		if (c->has_seat) {
-			each_tag(text, RECOVERY_SEAT, set_seat_value, &cur);
+			each_tag(text, RECOVERY_SEAT, set_value, &cur);
 			c->pre_seat = app->seat;
-			each_tag(text, RECOVERY_START_SEAT, set_seat_value, &start);
+			each_tag(text, RECOVERY_START_SEAT, set_value, &start);
 			tl_lesson_set_seat(c->run, &c->pre_seat);
 		}
 		c->pre = pre;
