@@ -10,6 +10,13 @@ AC_CONFIG_SRCDIR([src/core/model.c])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_MACRO_DIR([m4])
 AC_CONFIG_HEADERS([config.h])
+AH_BOTTOM([/* An inline function the compiler must inline (the small loops of the
+   equations, written once and copied per size or per call site). */
+#if defined(__GNUC__)
+#define TL_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define TL_ALWAYS_INLINE inline
+#endif])
 AM_INIT_AUTOMAKE([1.15 foreign subdir-objects std-options -Wall -Werror -Wno-portability])
 AM_SILENT_RULES([yes])
 

@@ -17,13 +17,7 @@
  * evaluation of the equations, the general loop's bookkeeping a good part
  * of their time.
  */
-#if defined(__GNUC__)
-#define DENSE_INLINE inline __attribute__((always_inline))
-#else
-#define DENSE_INLINE inline
-#endif
-
-static DENSE_INLINE int
+static TL_ALWAYS_INLINE int
 chol_factor(int n, double *A)
 {
 	for (int j = 0; j < n; j++) {
@@ -46,7 +40,7 @@ chol_factor(int n, double *A)
 	return 0;
 }
 
-static DENSE_INLINE void
+static TL_ALWAYS_INLINE void
 chol_apply(int n, const double *L, double *b)
 {
 	/* b = L\b (forward) */

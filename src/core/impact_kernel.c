@@ -40,17 +40,11 @@
 #define BOUND_POSITION 5.0         /* m */
 #define BOUND_ANGLE 20.0           /* rad */
 
-#if defined(__GNUC__)
-#define KIN_INLINE inline __attribute__((always_inline))
-#else
-#define KIN_INLINE inline
-#endif
-
 /*
  * cos and sin of th: libm's (one sincos; ref 0), or from a nearby angle
  * rth's cos rc and sin rs by the addition theorem (tl_trig_near, trig.h).
  */
-static KIN_INLINE void
+static TL_ALWAYS_INLINE void
 angle_trig(int ref, double th, double rth, double rc, double rs, double *c, double *s)
 {
 	if (!ref || !tl_trig_near(th, rth, rc, rs, c, s)) {
@@ -60,7 +54,7 @@ angle_trig(int ref, double th, double rth, double rc, double rs, double *c, doub
 }
 
 /* cos and sin of body b's angle k->th[b]: libm's, or near the reference's */
-static KIN_INLINE void
+static TL_ALWAYS_INLINE void
 body_trig(const kin *ref, kin *k, int b)
 {
 	angle_trig(ref != NULL, k->th[b], ref ? ref->th[b] : 0.0, ref ? ref->cs[b] : 0.0,
@@ -74,7 +68,7 @@ body_trig(const kin *ref, kin *k, int b)
  * samples' with the series (GCC and Clang are told to: left to itself GCC
  * keeps one copy and tests ref at every angle, 0.1 ms a run slower).
  */
-static KIN_INLINE void
+static TL_ALWAYS_INLINE void
 kinematics(const tl_impact *w, const double *q, const double *qd, kin *k, const kin *ref)
 {
 	const tl_occupant *o = &w->occ;
