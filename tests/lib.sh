@@ -47,6 +47,25 @@ expect_stdout() {
 	grep -qF -- "$1" "$TMPD/out" || fail "$2: stdout lacks '$1'"
 }
 
+# The study of the shard recipes (sweep_parallel.sh, sweep_slurm.sh): 4 x (3 + 2)
+# Saltelli runs.  shard_study_one runs it in one process (one.csv);
+# expect_shards_merge SHARD... merges the shards (merged.csv) and expects
+# one.csv byte for byte, all 20 runs.
+SHARD_STUDY="--design saltelli -n 4 --vary backset --vary friction --vary frame_stiffness"
+shard_study_one() {
+	run sweep $SHARD_STUDY -j 2 -o one.csv
+	expect_status 0 "one process"
+}
+expect_shards_merge() {
+	run sweep --merge "$@" -o merged.csv
+	expect_status 0 "merge"
+	checks=$((checks + 1))
+	cmp -s one.csv merged.csv ||
+		fail "merged shards differ from one process: $(diff one.csv merged.csv | head -3)"
+	checks=$((checks + 1))
+	[ "$(grep -vc '^#' merged.csv)" -eq 21 ] || fail "4 x (3 + 2) runs and the column line"
+}
+
 finish() {
 	echo "$(basename "$0"): $checks checks, $failures failed"
 	[ "$failures" -eq 0 ]

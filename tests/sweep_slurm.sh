@@ -11,9 +11,8 @@ command -v sbatch >/dev/null 2>&1 || { echo "no sbatch: skipped"; exit 77; }
 nodes=$(timeout 10 sinfo -h -o '%t' 2>/dev/null | grep -c -E '^(idle|mix|alloc)')
 [ "${nodes:-0}" -ge 1 ] || { echo "no Slurm node answers (sinfo): skipped"; exit 77; }
 
-STUDY="--design saltelli -n 4 --vary backset --vary friction --vary frame_stiffness"
-run sweep $STUDY -j 2 -o one.csv
-expect_status 0 "one process"
+shard_study_one
+STUDY=$SHARD_STUDY
 # the array's tasks inherit this environment (sbatch --export=ALL, the
 # default): TORSOLAB, TORSOLAB_DATADIR and STUDY reach the script
 export TORSOLAB STUDY
@@ -21,11 +20,5 @@ timeout 600 sbatch --wait --quiet --array=0-3 --chdir="$TMPD" \
 	"$top_srcdir/scripts/sweep-slurm.sh" >"$TMPD/out" 2>"$TMPD/err"
 status=$?
 expect_status 0 "sbatch --wait ran the four array tasks"
-run sweep --merge study-shard0.csv study-shard1.csv study-shard2.csv study-shard3.csv \
-	-o merged.csv
-expect_status 0 "merge"
-checks=$((checks + 1))
-cmp -s one.csv merged.csv || fail "merged shards differ from one process: $(diff one.csv merged.csv | head -3)"
-checks=$((checks + 1))
-[ "$(grep -vc '^#' merged.csv)" -eq 21 ] || fail "4 x (3 + 2) runs and the column line"
+expect_shards_merge study-shard0.csv study-shard1.csv study-shard2.csv study-shard3.csv
 finish
