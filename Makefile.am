@@ -155,7 +155,7 @@ src_torsolab_SOURCES = \
 	src/cli/cmd_pulse.c \
 	src/cli/cmd_identify.c src/cli/identify_report.c src/cli/identify_report.h \
 	src/cli/cmd_impact.c src/cli/cmd_compare.c src/cli/cmd_impact.h \
-	src/cli/cmd_sweep.c src/cli/sweep_args.c src/cli/sweep.h src/cli/sweep_files.c src/cli/sweep_optimise.c
+	src/cli/cmd_sweep.c src/cli/sweep_args.c src/cli/sweep.h src/cli/sweep_files.c src/cli/sweep_criteria.c src/cli/sweep_optimise.c
 src_torsolab_CFLAGS = $(AM_CFLAGS) $(NCURSESW_CFLAGS)
 src_torsolab_LDADD = $(TUI_LIBS)
 
@@ -356,10 +356,11 @@ TESTS = $(check_PROGRAMS) \
 	tests/user_text.sh \
 	tests/sweep.sh \
 	tests/sweep_optimise.sh \
+	tests/sweep_criterion.sh \
 	tests/paramname.sh \
 	tests/sweep_parallel.sh \
 	tests/layers.sh
-EXTRA_DIST += tests/layers.sh tests/lsan.supp
+EXTRA_DIST += tests/layers.sh tests/lsan.supp tests/sweep_criterion.sh
 EXTRA_DIST += tests/parser_cuts.sh tests/lesson_limits.sh tests/messages.sh tests/stdout_full.sh \
 	tests/output_files.sh tests/clang.sh tests/user_text.sh tests/sweep.sh tests/sweep_optimise.sh tests/sweep_parallel.sh \
 	tests/paramname.sh

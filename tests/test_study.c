@@ -407,6 +407,37 @@ test_abc(void)
 	tl_study_done(&s);
 }
 
+/*
+ * The Wilson score interval against Newcombe 1998 (Stat Med 17:857), Table
+ * I, method 3, to the four decimals printed there: 81/263 -> 0.2553 to
+ * 0.3662, 15/148 -> 0.0624 to 0.1605, 0/20 -> 0 to 0.1611, 1/29 -> 0.0061
+ * to 0.1718; and its symmetry, k/n against (n-k)/n.
+ */
+static void
+test_wilson(void)
+{
+	static const struct { long k, n; double lo, hi; } t[] = {
+		{ 81, 263, 0.2553, 0.3662 }, { 15, 148, 0.0624, 0.1605 },
+		{ 0, 20, 0.0, 0.1611 }, { 1, 29, 0.0061, 0.1718 },
+	};
+	double lo, hi, lo2, hi2;
+	tl_error err;
+
+	for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
+		CHECK(tl_wilson_interval(t[i].k, t[i].n, 0.95, &lo, &hi, &err) == TL_OK, "%s",
+		      err.text);
+		CHECK(fabs(lo - t[i].lo) < 5e-5 && fabs(hi - t[i].hi) < 5e-5,
+		      "Wilson %ld/%ld: %.5f to %.5f, Newcombe %.4f to %.4f", t[i].k, t[i].n, lo, hi,
+		      t[i].lo, t[i].hi);
+		CHECK(tl_wilson_interval(t[i].n - t[i].k, t[i].n, 0.95, &lo2, &hi2, &err) == TL_OK &&
+		      fabs(lo2 - (1.0 - hi)) < 1e-12 && fabs(hi2 - (1.0 - lo)) < 1e-12,
+		      "Wilson interval not symmetric in k <-> n - k");
+	}
+	CHECK(tl_wilson_interval(3, 2, 0.95, &lo, &hi, &err) == TL_ERR_INVALID, "k > n taken");
+	CHECK(tl_wilson_interval(1, 0, 0.95, &lo, &hi, &err) == TL_ERR_INVALID, "n = 0 taken");
+	CHECK(tl_wilson_interval(1, 2, 1.0, &lo, &hi, &err) == TL_ERR_INVALID, "level 1 taken");
+}
+
 int
 main(void)
 {
@@ -416,5 +447,6 @@ main(void)
 	test_src();
 	test_csv();
 	test_abc();
+	test_wilson();
 	return check_done("test_study");
 }

@@ -33,7 +33,7 @@
 
 #define MAX_VARY TL_STUDY_MAX_VARS
 
-/* --optimise: its default metric and most --constraint options */
+/* --optimise: its default metric and most --constraint options (and --criterion ones) */
 #define SWEEP_OPT_METRIC "nic_max"
 #define SWEEP_MAX_CONSTRAINTS 16
 
@@ -54,11 +54,32 @@ typedef struct sweep_args {
 	const char *optimise;
 	const char *constraint[SWEEP_MAX_CONSTRAINTS];
 	int nconstraint;
+	/* --criterion with --analyse (sweep_criteria.c) */
+	const char *criterion[SWEEP_MAX_CONSTRAINTS];
+	int ncriterion;
 	long budget;
 	double step, xtol, near;
 	int starts;                /* --starts: the start, then Sobol points of the box */
 	int design_given, n_given, jobs_given, base_given, levels_given, opt_given;
 } sweep_args;
+
+/*
+ * A condition on a study column, as --constraint and --criterion spell it:
+ * NAME<=VALUE or NAME>=VALUE on a number, NAME=TEXT on a text column
+ * (allow_text; the rotation pattern, the Nkm case).  Blanks around NAME and
+ * the operator are allowed.  0, or TL_EXIT_USAGE after a message naming opt.
+ */
+typedef struct sweep_condition {
+	char name[TL_NAME_MAX + 64];
+	char op;                   /* '<' (<=), '>' (>=) or '=' (text) */
+	double bound;
+	const char *text;          /* after '=': the spec's own characters */
+} sweep_condition;
+int sweep_parse_condition(const char *opt, const char *spec, int allow_text,
+			  sweep_condition *c);
+
+/* 1 when a study column holds text, not numbers (..._rotation_pattern, ...nkm_case). */
+int sweep_text_column(const char *name);
 
 /* The options of argv into *a (defaults first): 0, or an exit status after its message. */
 int sweep_parse_args(int argc, char **argv, sweep_args *a);
@@ -113,5 +134,7 @@ int sweep_first_difference(const char *a, const char *b, const char **la);
 int sweep_merge(const sweep_args *a, int nfiles, char **files);
 int sweep_analyse(const sweep_args *a);
 int sweep_accept(const sweep_args *a);
+/* sweep --analyse FILE --criterion C... (sweep_criteria.c): an exit status. */
+int sweep_criteria(const sweep_args *a);
 
 #endif

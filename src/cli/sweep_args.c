@@ -39,7 +39,7 @@ enum {
 	OPT_TORSO = 0x3001, OPT_DESIGN, OPT_VARY, OPT_RANGES, OPT_LEVELS, OPT_SEED, OPT_BASE,
 	OPT_SHARD, OPT_FORCE, OPT_RESUME, OPT_MERGE, OPT_ANALYSE, OPT_BOOT, OPT_CONF,
 	OPT_RATE, OPT_DURATION, OPT_TOL, OPT_ACCEPT, OPT_ABC_POINTS, OPT_ABC_MM, OPT_BINS,
-	OPT_OPTIMISE, OPT_CONSTRAINT, OPT_BUDGET, OPT_STEP, OPT_XTOL, OPT_NEAR, OPT_STARTS
+	OPT_OPTIMISE, OPT_CONSTRAINT, OPT_CRITERION, OPT_BUDGET, OPT_STEP, OPT_XTOL, OPT_NEAR, OPT_STARTS
 };
 
 /* ---- options ------------------------------------------------------------------ */
@@ -104,6 +104,7 @@ sweep_parse_args(int argc, char **argv, sweep_args *a)
 		{ "optimise", optional_argument, NULL, OPT_OPTIMISE },
 		{ "optimize", optional_argument, NULL, OPT_OPTIMISE },
 		{ "constraint", required_argument, NULL, OPT_CONSTRAINT },
+		{ "criterion", required_argument, NULL, OPT_CRITERION },
 		{ "budget", required_argument, NULL, OPT_BUDGET },
 		{ "step", required_argument, NULL, OPT_STEP },
 		{ "xtol", required_argument, NULL, OPT_XTOL },
@@ -270,6 +271,11 @@ sweep_parse_args(int argc, char **argv, sweep_args *a)
 			a->constraint[a->nconstraint++] = optarg;
 			a->opt_given = 1;
 			break;
+		case OPT_CRITERION:
+			if (a->ncriterion == SWEEP_MAX_CONSTRAINTS)
+				return cli_usage(CMD, "at most %d --criterion", SWEEP_MAX_CONSTRAINTS);
+			a->criterion[a->ncriterion++] = optarg;
+			break;
 		case OPT_BUDGET:
 			if (parse_long("--budget", optarg, 2, 1000000, &a->budget))
 				return TL_EXIT_USAGE;
@@ -314,6 +320,8 @@ sweep_parse_args(int argc, char **argv, sweep_args *a)
 		return cli_usage(CMD, "--constraint, --budget, --step, --xtol, --near and --starts belong to "
 				 "--optimise");
 	}
+	if (a->ncriterion > 0 && a->analyse == NULL)
+		return cli_usage(CMD, "--criterion belongs to --analyse FILE");
 	if (a->merge + (a->analyse != NULL) + (a->resume != NULL) + (a->accept != NULL) > 1)
 		return cli_usage(CMD, "--merge, --analyse, --accept and --resume go alone");
 	if (!a->merge && optind < argc)
@@ -323,6 +331,71 @@ sweep_parse_args(int argc, char **argv, sweep_args *a)
 		return cli_usage(CMD, "--merge needs the shard files");
 	if (a->resume && a->out)
 		return cli_usage(CMD, "--resume writes its own file (no -o)");
+	return 0;
+}
+
+/* ---- conditions on columns (--constraint, --criterion) -------------------------- */
+
+int
+sweep_text_column(const char *name)
+{
+	static const char *const text[] = { "head_torso_rotation_pattern", "nkm_case" };
+	size_t n = strlen(name);
+
+	for (size_t i = 0; i < sizeof text / sizeof text[0]; i++) {
+		size_t t = strlen(text[i]);
+		if (n >= t && strcmp(name + n - t, text[i]) == 0 &&
+		    (n == t || name[n - t - 1] == '.'))
+			return 1;
+	}
+	return 0;
+}
+
+int
+sweep_parse_condition(const char *opt, const char *spec, int allow_text, sweep_condition *c)
+{
+	const char *le = strstr(spec, "<="), *ge = strstr(spec, ">="), *op, *v;
+	size_t len;
+
+	memset(c, 0, sizeof *c);
+	if (le && ge)
+		op = NULL;
+	else if (le || ge)
+		op = le ? le : ge;
+	else
+		op = allow_text ? strchr(spec, '=') : NULL;
+	if (op == NULL)
+		return cli_usage(CMD, "%s '%s': NAME<=VALUE or NAME>=VALUE%s", opt, spec,
+				 allow_text ? " (NAME=TEXT on a text column)" : "");
+	c->op = le ? '<' : ge ? '>' : '=';
+	v = op + (c->op == '=' ? 1 : 2);
+	len = (size_t)(op - spec);
+	while (len > 0 && spec[len - 1] == ' ')
+		len--;
+	while (len > 0 && *spec == ' ') {
+		spec++;
+		len--;
+	}
+	if (len == 0 || len >= sizeof c->name)
+		return cli_usage(CMD, "%s '%s': no column name before the operator", opt, spec);
+	memcpy(c->name, spec, len);
+	c->name[len] = '\0';
+	while (*v == ' ')
+		v++;
+	if (c->op == '=') {
+		if (!sweep_text_column(c->name))
+			return cli_usage(CMD, "%s '%s': '=' compares a text column (a rotation "
+					 "pattern, an Nkm case); a number takes <= or >=", opt, spec);
+		if (*v == '\0')
+			return cli_usage(CMD, "%s '%s': no text after '='", opt, spec);
+		c->text = v;
+		return 0;
+	}
+	if (sweep_text_column(c->name))
+		return cli_usage(CMD, "%s '%s': '%s' is a text column: %s", opt, spec, c->name,
+				 allow_text ? "NAME=TEXT" : "no bound applies");
+	if (tl_parse_real(v, &c->bound) != 0 || !isfinite(c->bound))
+		return cli_usage(CMD, "%s '%s': the bound is not a number", opt, spec);
 	return 0;
 }
 

@@ -310,6 +310,8 @@ sweep_analyse(const sweep_args *a)
 	signed char *ok = NULL;
 	int rc = 0, nc, k;
 
+	if (a->ncriterion > 0)
+		return sweep_criteria(a);
 	if (tl_study_file_read(a->analyse, &f, &err) != TL_OK)
 		return cli_fail(&err);
 	dl = tl_study_file_header(&f, "# design: ");

@@ -52,14 +52,10 @@ metric_column(const opt_ctx *c, const char *name)
 			snprintf(want, sizeof want, "%s.%s",
 				 c->a->torso[0] == TL_TORSO_RIGID ? "rigid" : "flexible", name);
 		for (int k = first; k <= last; k++) {
-			size_t n = strlen(c->col[k]);
 			if (strcmp(c->col[k], want) != 0)
 				continue;
-			/* the two text columns are no numbers to minimise */
-			if ((n >= 27 && strcmp(c->col[k] + n - 27, "head_torso_rotation_pattern") == 0) ||
-			    (n >= 8 && strcmp(c->col[k] + n - 8, "nkm_case") == 0))
-				return -1;
-			return k;
+			/* the text columns are no numbers to minimise */
+			return sweep_text_column(c->col[k]) ? -1 : k;
 		}
 	}
 	return -1;
@@ -132,29 +128,17 @@ run_fn(void *vc, const double *x, double *f, double *cv, int *ok, tl_error *err)
 static int
 parse_constraint(const opt_ctx *c, const char *spec, int *col, double *bound, int *ge)
 {
-	const char *op = strstr(spec, "<=");
-	const char *op2 = strstr(spec, ">=");
-	char name[TL_NAME_MAX + 64];
-	size_t len;
+	sweep_condition cond;
+	int rc = sweep_parse_condition("--constraint", spec, 0, &cond);
 
-	if ((op == NULL) == (op2 == NULL))
-		return cli_usage(CMD, "--constraint '%s': NAME<=VALUE or NAME>=VALUE", spec);
-	*ge = op == NULL;
-	if (op == NULL)
-		op = op2;
-	len = (size_t)(op - spec);
-	while (len > 0 && spec[len - 1] == ' ')
-		len--;
-	if (len == 0 || len >= sizeof name)
-		return cli_usage(CMD, "--constraint '%s': NAME<=VALUE or NAME>=VALUE", spec);
-	memcpy(name, spec, len);
-	name[len] = '\0';
-	if (tl_parse_real(op + 2, bound) != 0 || !isfinite(*bound))
-		return cli_usage(CMD, "--constraint '%s': the bound is not a number", spec);
-	if ((*col = metric_column(c, name)) < 0)
+	if (rc != 0)
+		return rc;
+	*ge = cond.op == '>';
+	*bound = cond.bound;
+	if ((*col = metric_column(c, cond.name)) < 0)
 		return cli_usage(CMD, "--constraint '%s': no metric '%s' (a metric of compare --csv "
 				 "such as rebound_velocity, or a column such as flexible.thrc_end)",
-				 spec, name);
+				 spec, cond.name);
 	return 0;
 }
 

@@ -219,6 +219,20 @@ tl_status tl_src_estimate(long n, int k, const double *x, const double *y, doubl
 			  double *r2, tl_error *err);
 
 /*
+ * The Wilson score interval of a binomial proportion, k successes in n
+ * trials (the share of a study's runs that meet a criterion), at confidence
+ * level (0.95): with p = k/n and z the standard normal quantile of
+ * (1 + level)/2 (GSL gsl_cdf_ugaussian_Pinv),
+ *     (p + z^2/2n -+ z sqrt(p (1 - p)/n + z^2/4n^2)) / (1 + z^2/n)
+ * (Wilson 1927, J Am Stat Assoc 22:209; Newcombe 1998, Stat Med 17:857,
+ * method 3: unlike p -+ z sqrt(p(1-p)/n) it stays in [0, 1] and does not
+ * collapse to a point at k = 0 or k = n).  TL_ERR_INVALID for n < 1,
+ * k outside 0..n or level outside (0, 1).
+ */
+tl_status tl_wilson_interval(long k, long n, double level, double *lo, double *hi,
+			     tl_error *err);
+
+/*
  * Rejection ABC's summary of one study (Pritchard et al. 1999; Beaumont,
  * Zhang & Balding 2002): the runs are draws from the prior (every design
  * here samples each value uniformly over its range; a grid only on its

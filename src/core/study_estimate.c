@@ -12,6 +12,7 @@
 #include "fileio.h"
 
 #include <errno.h>
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_multifit.h>
 #include <inttypes.h>
 #include <math.h>
@@ -143,6 +144,26 @@ done:
 	free(b1);
 	free(bt);
 	return status;
+}
+
+tl_status
+tl_wilson_interval(long k, long n, double level, double *lo, double *hi, tl_error *err)
+{
+	double p, z, z2, d, c, h;
+
+	if (n < 1 || k < 0 || k > n || !(level > 0.0 && level < 1.0))
+		return tl_error_set(err, TL_ERR_INVALID, "Wilson interval of %ld in %ld at level %g",
+				    k, n, level);
+	p = (double)k / (double)n;
+	z = gsl_cdf_ugaussian_Pinv(0.5 * (1.0 + level));
+	z2 = z * z;
+	d = 1.0 + z2 / (double)n;
+	c = (p + z2 / (2.0 * (double)n)) / d;
+	h = z / d * sqrt(p * (1.0 - p) / (double)n + z2 / (4.0 * (double)n * (double)n));
+	/* at k = 0 (k = n) the lower (upper) end is 0 (1) exactly; rounding may miss it */
+	*lo = k == 0 ? 0.0 : fmax(0.0, c - h);
+	*hi = k == n ? 1.0 : fmin(1.0, c + h);
+	return TL_OK;
 }
 
 tl_status
