@@ -130,6 +130,25 @@ char *sweep_header_text(const tl_study_file *f, int drop_shard);
 /* The first line where two texts differ (1-based); *la gets its start in a. */
 int sweep_first_difference(const char *a, const char *b, const char **la);
 
+/*
+ * A finished study file opened for reading (sweep_files.c): the file, its
+ * design line and design, the column names, and one row's fields at a time.
+ */
+typedef struct sweep_study_in {
+	tl_study_file f;
+	tl_design_info di;
+	const char *design_line;   /* "# design: ..." */
+	char **names;              /* ncols column names */
+	char **fld;                /* the fields of the row last split */
+	int nc, k;                 /* columns, varied values */
+	char *cbuf, *rbuf;
+} sweep_study_in;
+/* Open path: 0, or an exit status after its message (nothing to close then). */
+int sweep_study_open(const char *path, sweep_study_in *s);
+/* Row i's nc fields (s->fld), or NULL after a message: *rc the exit status. */
+char **sweep_study_row(sweep_study_in *s, long i, int *rc);
+void sweep_study_close(sweep_study_in *s);
+
 /* sweep --merge, --analyse, --accept (sweep_files.c): exit statuses. */
 int sweep_merge(const sweep_args *a, int nfiles, char **files);
 int sweep_analyse(const sweep_args *a);

@@ -64,6 +64,17 @@ meets(const sweep_condition *c, const char *field)
 	return c->op == '<' ? v <= c->bound : v >= c->bound;
 }
 
+/* "NAME <= 15" as the report writes a condition. */
+static void
+print_condition(const sweep_condition *c, const char *column)
+{
+	printf("%s %s ", column, c->op == '<' ? "<=" : c->op == '>' ? ">=" : "=");
+	if (c->op == '=')
+		printf("%s", c->text);
+	else
+		printf("%.10g", c->bound);
+}
+
 /*
  * Long on purpose: a report in reading order: the file and the conditions
  * read and checked, every row tested, the counts and the interval, then the
@@ -73,41 +84,28 @@ int
 sweep_criteria(const sweep_args *a)
 {
 	sweep_condition cond[SWEEP_MAX_CONSTRAINTS];
-	int col[SWEEP_MAX_CONSTRAINTS];
+	int col[SWEEP_MAX_CONSTRAINTS], show[SWEEP_MAX_CONSTRAINTS];
 	long alone[SWEEP_MAX_CONSTRAINTS] = { 0 };
-	tl_study_file f;
-	tl_design_info di;
+	sweep_study_in in;
 	tl_error err;
-	const char *dl;
-	char *cbuf = NULL, **names = NULL, **fld = NULL, *rbuf = NULL;
+	char **names, **fld;
 	signed char *met = NULL;
 	long nok = 0, nmet = 0, nfailed = 0;
 	double lo, hi;
-	int rc = 0, nc, k, nshow = 0;
-	int show[SWEEP_MAX_CONSTRAINTS];
+	int rc, nc, k, nshow = 0;
 
-	if (tl_study_file_read(a->analyse, &f, &err) != TL_OK)
-		return cli_fail(&err);
-	dl = tl_study_file_header(&f, "# design: ");
-	if (dl == NULL || tl_study_parse_design(dl + 10, &di, &err) != TL_OK) {
-		cli_error("%s: %s", a->analyse, dl ? err.text : "no '# design:' line");
-		tl_study_file_done(&f);
-		return TL_EXIT_DATAERR;
-	}
-	nc = f.ncols;
-	k = di.nvars;
-	names = malloc((size_t)nc * sizeof *names);
-	fld = malloc((size_t)nc * sizeof *fld);
-	cbuf = malloc(strlen(f.columns) + 1);
-	met = malloc((size_t)f.nrows + 1);
-	if (names == NULL || fld == NULL || cbuf == NULL || met == NULL) {
+	if ((rc = sweep_study_open(a->analyse, &in)) != 0)
+		return rc;
+	nc = in.nc;
+	k = in.k;
+	names = in.names;
+	met = malloc((size_t)in.f.nrows + 1);
+	if (met == NULL) {
 		rc = TL_EXIT_SOFTWARE;
 		goto done;
 	}
-	strcpy(cbuf, f.columns);
-	tl_csv_split(cbuf, names, nc, TL_CSV_QUOTES);
 	for (int j = 0; j < a->ncriterion; j++) {
-		if ((rc = sweep_parse_condition("--criterion", a->criterion[j], 1, &cond[j])) != 0 ||
+		if (sweep_parse_condition("--criterion", a->criterion[j], 1, &cond[j]) != 0 ||
 		    (col[j] = condition_column(names, nc, a->criterion[j], cond[j].name)) < 0) {
 			rc = TL_EXIT_USAGE;
 			goto done;
@@ -126,20 +124,10 @@ sweep_criteria(const sweep_args *a)
 				show[nshow++] = col[j];
 		}
 	}
-	for (long i = 0; i < f.nrows; i++) {
+	for (long i = 0; i < in.f.nrows; i++) {
 		int all = 1;
-		free(rbuf);
-		rbuf = malloc(strlen(f.row[i].text) + 1);
-		if (rbuf == NULL) {
-			rc = TL_EXIT_SOFTWARE;
+		if ((fld = sweep_study_row(&in, i, &rc)) == NULL)
 			goto done;
-		}
-		strcpy(rbuf, f.row[i].text);
-		if (tl_csv_split(rbuf, fld, nc, TL_CSV_QUOTES) != nc) {
-			cli_error("%s:%d: not %d fields", a->analyse, f.row[i].line, nc);
-			rc = TL_EXIT_DATAERR;
-			goto done;
-		}
 		met[i] = 0;
 		/* a failed run has no figures to meet anything with: left out of the share */
 		if (strcmp(fld[nc - 1], "ok") != 0) {
@@ -155,24 +143,16 @@ sweep_criteria(const sweep_args *a)
 		met[i] = (signed char)all;
 		nmet += all;
 	}
-	printf("# torsolab sweep --analyse %s: %s\n", a->analyse, dl + 2);
+	printf("# torsolab sweep --analyse %s: %s\n", a->analyse, in.design_line + 2);
 	printf("# criterion (every condition at once; an empty figure meets none):");
 	for (int j = 0; j < a->ncriterion; j++) {
-		printf("%s %s %s ", j ? " and" : "", names[col[j]],
-		       cond[j].op == '<' ? "<=" : cond[j].op == '>' ? ">=" : "=");
-		if (cond[j].op == '=')
-			printf("%s", cond[j].text);
-		else
-			printf("%.10g", cond[j].bound);
+		printf("%s ", j ? " and" : "");
+		print_condition(&cond[j], names[col[j]]);
 	}
 	printf("\n");
 	for (int j = 0; j < a->ncriterion && a->ncriterion > 1; j++) {
-		printf("# alone: %s %s ", names[col[j]],
-		       cond[j].op == '<' ? "<=" : cond[j].op == '>' ? ">=" : "=");
-		if (cond[j].op == '=')
-			printf("%s", cond[j].text);
-		else
-			printf("%.10g", cond[j].bound);
+		printf("# alone: ");
+		print_condition(&cond[j], names[col[j]]);
 		printf(": %ld of %ld\n", alone[j], nok);
 	}
 	if (nok > 0 && tl_wilson_interval(nmet, nok, a->level, &lo, &hi, &err) == TL_OK)
@@ -191,18 +171,12 @@ sweep_criteria(const sweep_args *a)
 		tl_csv_put_text(stdout, names[show[i]]);
 	}
 	printf("\n");
-	for (long i = 0; i < f.nrows; i++) {
+	for (long i = 0; i < in.f.nrows; i++) {
 		if (!met[i])
 			continue;
-		free(rbuf);
-		rbuf = malloc(strlen(f.row[i].text) + 1);
-		if (rbuf == NULL) {
-			rc = TL_EXIT_SOFTWARE;
+		if ((fld = sweep_study_row(&in, i, &rc)) == NULL)
 			goto done;
-		}
-		strcpy(rbuf, f.row[i].text);
-		tl_csv_split(rbuf, fld, nc, TL_CSV_QUOTES);
-		printf("%ld", f.row[i].run);
+		printf("%ld", in.f.row[i].run);
 		for (int c = 1; c <= k; c++) {
 			putchar(',');
 			tl_csv_put_text(stdout, fld[c]);
@@ -218,11 +192,7 @@ sweep_criteria(const sweep_args *a)
 done:
 	if (rc == TL_EXIT_SOFTWARE)
 		cli_error("out of memory");
-	free(names);
-	free(fld);
-	free(cbuf);
-	free(rbuf);
 	free(met);
-	tl_study_file_done(&f);
+	sweep_study_close(&in);
 	return rc;
 }

@@ -171,6 +171,67 @@ done:
 	return rc;
 }
 
+/* ---- reading a finished study ------------------------------------------------------ */
+
+int
+sweep_study_open(const char *path, sweep_study_in *s)
+{
+	tl_error err;
+
+	memset(s, 0, sizeof *s);
+	if (tl_study_file_read(path, &s->f, &err) != TL_OK)
+		return cli_fail(&err);
+	s->design_line = tl_study_file_header(&s->f, "# design: ");
+	if (s->design_line == NULL ||
+	    tl_study_parse_design(s->design_line + 10, &s->di, &err) != TL_OK) {
+		cli_error("%s: %s", path, s->design_line ? err.text : "no '# design:' line");
+		tl_study_file_done(&s->f);
+		return TL_EXIT_DATAERR;
+	}
+	s->nc = s->f.ncols;
+	s->k = s->di.nvars;
+	s->names = malloc((size_t)s->nc * sizeof *s->names);
+	s->fld = malloc((size_t)s->nc * sizeof *s->fld);
+	s->cbuf = malloc(strlen(s->f.columns) + 1);
+	if (s->names == NULL || s->fld == NULL || s->cbuf == NULL) {
+		sweep_study_close(s);
+		cli_error("out of memory");
+		return TL_EXIT_SOFTWARE;
+	}
+	strcpy(s->cbuf, s->f.columns);
+	tl_csv_split(s->cbuf, s->names, s->nc, TL_CSV_QUOTES);
+	return 0;
+}
+
+char **
+sweep_study_row(sweep_study_in *s, long i, int *rc)
+{
+	free(s->rbuf);
+	s->rbuf = malloc(strlen(s->f.row[i].text) + 1);
+	if (s->rbuf == NULL) {
+		*rc = TL_EXIT_SOFTWARE;
+		return NULL;
+	}
+	strcpy(s->rbuf, s->f.row[i].text);
+	if (tl_csv_split(s->rbuf, s->fld, s->nc, TL_CSV_QUOTES) != s->nc) {
+		cli_error("%s:%d: not %d fields", s->f.path, s->f.row[i].line, s->nc);
+		*rc = TL_EXIT_DATAERR;
+		return NULL;
+	}
+	return s->fld;
+}
+
+void
+sweep_study_close(sweep_study_in *s)
+{
+	free(s->names);
+	free(s->fld);
+	free(s->cbuf);
+	free(s->rbuf);
+	tl_study_file_done(&s->f);
+	memset(s, 0, sizeof *s);
+}
+
 /* ---- analyse ------------------------------------------------------------------------ */
 
 /* A field as a number: 0, or -1 when it is empty or not one. */
@@ -301,66 +362,42 @@ print_src(const tl_design_info *di, char **names, const double *val, const signe
 int
 sweep_analyse(const sweep_args *a)
 {
-	tl_study_file f;
-	tl_design_info di;
-	tl_error err;
-	const char *dl;
-	char **names = NULL, *cbuf = NULL, *rbuf = NULL, **fld = NULL;
+	sweep_study_in in;
 	double *val = NULL;       /* nruns x ncols, NaN where empty */
 	signed char *ok = NULL;
-	int rc = 0, nc, k;
+	int rc, nc, k;
 
 	if (a->ncriterion > 0)
 		return sweep_criteria(a);
-	if (tl_study_file_read(a->analyse, &f, &err) != TL_OK)
-		return cli_fail(&err);
-	dl = tl_study_file_header(&f, "# design: ");
-	if (dl == NULL || tl_study_parse_design(dl + 10, &di, &err) != TL_OK) {
-		cli_error("%s: %s", a->analyse, dl ? err.text : "no '# design:' line");
-		tl_study_file_done(&f);
-		return TL_EXIT_DATAERR;
-	}
-	nc = f.ncols;
-	k = di.nvars;
+	if ((rc = sweep_study_open(a->analyse, &in)) != 0)
+		return rc;
+	nc = in.nc;
+	k = in.k;
 	if (nc < k + 3) {
-		cli_error("%s:%d: %d columns for %d values: no metrics", a->analyse, f.columns_line,
-			  nc, k);
-		tl_study_file_done(&f);
+		cli_error("%s:%d: %d columns for %d values: no metrics", a->analyse,
+			  in.f.columns_line, nc, k);
+		sweep_study_close(&in);
 		return TL_EXIT_DATAERR;
 	}
-	names = malloc((size_t)nc * sizeof *names);
-	fld = malloc((size_t)nc * sizeof *fld);
-	cbuf = malloc(strlen(f.columns) + 1);
-	val = malloc((size_t)di.nruns * (size_t)nc * sizeof *val);
-	ok = calloc((size_t)di.nruns, 1);
-	if (names == NULL || fld == NULL || cbuf == NULL || val == NULL || ok == NULL) {
+	val = malloc((size_t)in.di.nruns * (size_t)nc * sizeof *val);
+	ok = calloc((size_t)in.di.nruns, 1);
+	if (val == NULL || ok == NULL) {
 		rc = TL_EXIT_SOFTWARE;
 		goto done;
 	}
-	strcpy(cbuf, f.columns);
-	tl_csv_split(cbuf, names, nc, TL_CSV_QUOTES);
-	for (size_t i = 0; i < (size_t)di.nruns * nc; i++)
+	for (size_t i = 0; i < (size_t)in.di.nruns * nc; i++)
 		val[i] = NAN;
-	for (long i = 0; i < f.nrows; i++) {
-		long run = f.row[i].run;
-		free(rbuf);
-		rbuf = malloc(strlen(f.row[i].text) + 1);
-		if (rbuf == NULL) {
-			rc = TL_EXIT_SOFTWARE;
-			goto done;
-		}
-		if (run >= di.nruns || ok[run]) {
-			cli_error("%s:%d: run %ld %s", a->analyse, f.row[i].line, run,
-				  run >= di.nruns ? "is beyond the design" : "is there twice");
+	for (long i = 0; i < in.f.nrows; i++) {
+		long run = in.f.row[i].run;
+		char **fld;
+		if (run >= in.di.nruns || ok[run]) {
+			cli_error("%s:%d: run %ld %s", a->analyse, in.f.row[i].line, run,
+				  run >= in.di.nruns ? "is beyond the design" : "is there twice");
 			rc = TL_EXIT_DATAERR;
 			goto done;
 		}
-		strcpy(rbuf, f.row[i].text);
-		if (tl_csv_split(rbuf, fld, nc, TL_CSV_QUOTES) != nc) {
-			cli_error("%s:%d: not %d fields", a->analyse, f.row[i].line, nc);
-			rc = TL_EXIT_DATAERR;
+		if ((fld = sweep_study_row(&in, i, &rc)) == NULL)
 			goto done;
-		}
 		ok[run] = strcmp(fld[nc - 1], "ok") == 0 ? 1 : -1;
 		for (int c = 1; c < nc - 1; c++) {
 			double v;
@@ -368,11 +405,11 @@ sweep_analyse(const sweep_args *a)
 				val[(size_t)run * nc + c] = v;
 		}
 	}
-	printf("# torsolab sweep --analyse %s: %s\n", a->analyse, dl + 2);
-	if (di.design == TL_DESIGN_SALTELLI)
-		rc = print_sobol(a, &di, names, val, ok, nc, k);
+	printf("# torsolab sweep --analyse %s: %s\n", a->analyse, in.design_line + 2);
+	if (in.di.design == TL_DESIGN_SALTELLI)
+		rc = print_sobol(a, &in.di, in.names, val, ok, nc, k);
 	else
-		rc = print_src(&di, names, val, ok, nc, k);
+		rc = print_src(&in.di, in.names, val, ok, nc, k);
 	if (rc != 0)
 		goto done;
 	if (fflush(stdout) != 0)
@@ -380,13 +417,9 @@ sweep_analyse(const sweep_args *a)
 done:
 	if (rc == TL_EXIT_SOFTWARE)
 		cli_error("out of memory");
-	free(names);
-	free(fld);
-	free(cbuf);
-	free(rbuf);
 	free(val);
 	free(ok);
-	tl_study_file_done(&f);
+	sweep_study_close(&in);
 	return rc;
 }
 
@@ -402,51 +435,39 @@ done:
 int
 sweep_accept(const sweep_args *a)
 {
-	tl_study_file f;
-	tl_design_info di;
+	sweep_study_in in;
 	tl_error err;
 	tl_abc abc;
-	const char *dl;
-	char *cbuf = NULL, *rbuf = NULL, **names = NULL, **fld = NULL;
+	char **names, **fld;
 	double *x = NULL, *lo = NULL, *hi = NULL, *dist = NULL;
 	long *runs = NULL, *order = NULL;
 	signed char *acc = NULL;
-	int rc = 0, nc, k, c0 = -1;
+	int rc, nc, k, c0 = -1;
 	long n = 0;
 
 	memset(&abc, 0, sizeof abc);
-	if (tl_study_file_read(a->accept, &f, &err) != TL_OK)
-		return cli_fail(&err);
-	dl = tl_study_file_header(&f, "# design: ");
-	if (dl == NULL || tl_study_parse_design(dl + 10, &di, &err) != TL_OK) {
-		cli_error("%s: %s", a->accept, dl ? err.text : "no '# design:' line");
-		tl_study_file_done(&f);
-		return TL_EXIT_DATAERR;
-	}
-	nc = f.ncols;
-	k = di.nvars;
-	names = malloc((size_t)nc * sizeof *names);
-	fld = malloc((size_t)nc * sizeof *fld);
-	cbuf = malloc(strlen(f.columns) + 1);
-	x = malloc(((size_t)f.nrows + 1) * (size_t)(k > 0 ? k : 1) * sizeof *x);
-	dist = malloc(((size_t)f.nrows + 1) * sizeof *dist);
-	runs = malloc(((size_t)f.nrows + 1) * sizeof *runs);
-	order = malloc(((size_t)f.nrows + 1) * sizeof *order);
-	acc = malloc((size_t)f.nrows + 1);
+	if ((rc = sweep_study_open(a->accept, &in)) != 0)
+		return rc;
+	nc = in.nc;
+	k = in.k;
+	names = in.names;
+	x = malloc(((size_t)in.f.nrows + 1) * (size_t)(k > 0 ? k : 1) * sizeof *x);
+	dist = malloc(((size_t)in.f.nrows + 1) * sizeof *dist);
+	runs = malloc(((size_t)in.f.nrows + 1) * sizeof *runs);
+	order = malloc(((size_t)in.f.nrows + 1) * sizeof *order);
+	acc = malloc((size_t)in.f.nrows + 1);
 	lo = malloc((size_t)(k > 0 ? k : 1) * sizeof *lo);
 	hi = malloc((size_t)(k > 0 ? k : 1) * sizeof *hi);
-	if (!names || !fld || !cbuf || !x || !dist || !runs || !order || !acc || !lo || !hi) {
+	if (!x || !dist || !runs || !order || !acc || !lo || !hi) {
 		rc = TL_EXIT_SOFTWARE;
 		goto done;
 	}
-	strcpy(cbuf, f.columns);
-	tl_csv_split(cbuf, names, nc, TL_CSV_QUOTES);
 	for (int c = 0; c < nc; c++)
 		if (strcmp(names[c], "paper.t1_peak_points") == 0)
 			c0 = c;
 	if (k < 1 || c0 < 0 || c0 + PAPER_NCOLUMNS >= nc) {
 		cli_error("%s:%d: no paper.* columns: --accept needs a study of both torsos "
-			  "(sweep --torso both)", a->accept, f.columns_line);
+			  "(sweep --torso both)", a->accept, in.f.columns_line);
 		rc = TL_EXIT_DATAERR;
 		goto done;
 	}
@@ -455,8 +476,8 @@ sweep_accept(const sweep_args *a)
 		char want[TL_NAME_MAX + 16];
 		int found = 0;
 		snprintf(want, sizeof want, "# value %s: ", names[1 + i]);
-		for (int h = 0; h < f.nheader && !found; h++) {
-			const char *t = f.header[h], *fr;
+		for (int h = 0; h < in.f.nheader && !found; h++) {
+			const char *t = in.f.header[h], *fr;
 			if (strncmp(t, want, strlen(want)) != 0)
 				continue;
 			fr = strstr(t, " from ");
@@ -472,30 +493,20 @@ sweep_accept(const sweep_args *a)
 			goto done;
 		}
 	}
-	for (long i = 0; i < f.nrows; i++) {
+	for (long i = 0; i < in.f.nrows; i++) {
 		tl_paper_distance d;
 		double q[6];
 		int bad = 0;
-		free(rbuf);
-		rbuf = malloc(strlen(f.row[i].text) + 1);
-		if (rbuf == NULL) {
-			rc = TL_EXIT_SOFTWARE;
+		if ((fld = sweep_study_row(&in, i, &rc)) == NULL)
 			goto done;
-		}
-		strcpy(rbuf, f.row[i].text);
-		if (tl_csv_split(rbuf, fld, nc, TL_CSV_QUOTES) != nc) {
-			cli_error("%s:%d: not %d fields", a->accept, f.row[i].line, nc);
-			rc = TL_EXIT_DATAERR;
-			goto done;
-		}
 		for (int j = 0; j < k; j++)
 			if (field_number(fld[1 + j], &x[(size_t)n * k + j]) != 0) {
-				cli_error("%s:%d: value '%s' is not a number", a->accept, f.row[i].line,
+				cli_error("%s:%d: value '%s' is not a number", a->accept, in.f.row[i].line,
 					  fld[1 + j]);
 				rc = TL_EXIT_DATAERR;
 				goto done;
 			}
-		runs[n] = f.row[i].run;
+		runs[n] = in.f.row[i].run;
 		dist[n] = NAN;
 		if (strcmp(fld[nc - 1], "ok") != 0) {
 			acc[n++] = -1;
@@ -511,7 +522,7 @@ sweep_accept(const sweep_args *a)
 		d.patterns = q[4] == 1.0;
 		bad = isnan(q[4]);
 		if (bad || tl_paper_accept(&d, &a->abc_tol, &err) != TL_OK) {
-			cli_error("%s:%d: %s", a->accept, f.row[i].line,
+			cli_error("%s:%d: %s", a->accept, in.f.row[i].line,
 				  bad ? "no paper.patterns in a run that ended ok" : err.text);
 			rc = TL_EXIT_DATAERR;
 			goto done;
@@ -523,7 +534,7 @@ sweep_accept(const sweep_args *a)
 		rc = cli_fail(&err);
 		goto done;
 	}
-	printf("# torsolab sweep --accept %s: %s\n", a->accept, dl + 2);
+	printf("# torsolab sweep --accept %s: %s\n", a->accept, in.design_line + 2);
 	printf("# rejection ABC (Pritchard et al. 1999; Beaumont et al. 2002): prior = the "
 	       "study's uniform ranges; accepted = both rotation patterns the paper's and "
 	       "D = max(|T1 peak points|, |T1 slope points|) / %g, |C1-T1 mm| / %g <= 1\n",
@@ -588,10 +599,6 @@ done:
 	if (rc == TL_EXIT_SOFTWARE)
 		cli_error("out of memory");
 	tl_abc_done(&abc);
-	free(names);
-	free(fld);
-	free(cbuf);
-	free(rbuf);
 	free(x);
 	free(lo);
 	free(hi);
@@ -599,6 +606,6 @@ done:
 	free(runs);
 	free(order);
 	free(acc);
-	tl_study_file_done(&f);
+	sweep_study_close(&in);
 	return rc;
 }
