@@ -134,10 +134,10 @@ test_sphere(void)
 	CHECK_REL("sphere force continuous at the cap",
 		  tl_foam_sphere(&hr, R, 0.05 * TL_FOAM_CAP * 0.95 * (1 + 1e-12), NULL),
 		  tl_foam_sphere(&hr, R, 0.05 * TL_FOAM_CAP * 0.95 * (1 - 1e-12), NULL), 1e-9);
-	/* the data notes' worked example (linear layer): 126 N at 20 mm for R = 0.10 */
+	/* doc/sources.md S8's worked example (linear layer): 126 N at 20 mm for R = 0.10 */
 	{
 		tl_foam lin = { 50e3, 0.05, 1e9, 0.0, 0.0 };
-		CHECK_REL("data notes 3: 126 N at 20 mm", tl_foam_sphere(&lin, 0.10, 0.02, NULL),
+		CHECK_REL("doc/sources.md S8: 126 N at 20 mm", tl_foam_sphere(&lin, 0.10, 0.02, NULL),
 			  125.66, 1e-3);
 	}
 }
@@ -256,7 +256,7 @@ test_seat_write(void)
 	CHECK(strstr(out, "; N m/rad  edited (the file had 1.0e4)") != NULL,
 	      "the edited line's source is not replaced by 'edited (the file had 1.0e4)'");
 	CHECK(strstr(out, "backrest_angle = 27.5 ") != NULL, "the angle is not 27.5 deg");
-	CHECK(strstr(out, "[E] data notes 5b") == NULL, "the edited value keeps its old source");
+	CHECK(strstr(out, "[E] doc/sources.md S2") == NULL, "the edited value keeps its old source");
 	tl_ini_parse_buffer(out, strlen(out), "out.ini", &doc, &err);
 	CHECK(doc && tl_seat_from_ini(doc, &r, &err) == TL_OK, "written seat reads: %s", err.text);
 	tl_ini_free(doc);

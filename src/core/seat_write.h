@@ -6,7 +6,7 @@
  * comments, order and layout are kept and only the numbers that changed are
  * rewritten, each in the table's file unit (degrees for angles) with ten
  * significant digits.  The comment of a rewritten line named the value's
- * source ("[E] data notes 5b"), which is no longer true: it becomes
+ * source ("[E] doc/sources.md S2, range 5e3-2e4"), which is no longer true: it becomes
  *
  *     modulus = 88000            ; Pa  edited (the file had 80e3)
  *
