@@ -2,7 +2,7 @@
  * seat.h - the lumped car seat of the rear impact: its data file and the
  * foam contact law.
  *
- * The seat (the paper's "Car seat model", DESIGN.md "Seat and rear impact")
+ * The seat (the paper's "Car seat model"; doc/design.md, "The rear impact")
  * is lumped in the sagittal plane, in the sled frame (x forward, z up, origin
  * at the seat's H-point, angles from vertical, + = top rearward):
  *

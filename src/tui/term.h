@@ -3,7 +3,8 @@
  *
  * This is the one file of the application that knows how the terminal is
  * put into and out of curses mode; every other module draws with plain
- * ncurses calls on stdscr.  The rules it enforces (STYLE.md, "The terminal
+ * ncurses calls on stdscr.  The rules it enforces (those of a full-screen
+ * program that must never leave the terminal broken; doc/design.md, "The
  * application"):
  *
  *  - one idempotent restore function, tui_term_restore(), registered with
