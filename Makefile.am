@@ -357,10 +357,11 @@ TESTS = $(check_PROGRAMS) \
 	tests/sweep.sh \
 	tests/sweep_optimise.sh \
 	tests/sweep_criterion.sh \
+	tests/sweep_log.sh \
 	tests/paramname.sh \
 	tests/sweep_parallel.sh \
 	tests/layers.sh
-EXTRA_DIST += tests/layers.sh tests/lsan.supp tests/sweep_criterion.sh
+EXTRA_DIST += tests/layers.sh tests/lsan.supp tests/sweep_criterion.sh tests/sweep_log.sh
 EXTRA_DIST += tests/parser_cuts.sh tests/lesson_limits.sh tests/messages.sh tests/stdout_full.sh \
 	tests/output_files.sh tests/clang.sh tests/user_text.sh tests/sweep.sh tests/sweep_optimise.sh tests/sweep_parallel.sh \
 	tests/paramname.sh

@@ -21,7 +21,7 @@ typedef struct ctx {
 	long fail_at_call;       /* the call that returns an error (0: none) */
 } ctx;
 
-enum { ROSENBROCK, KKT, CORNER, HOLE, START_FAILS, PLATEAU, DOUBLE_WELL };
+enum { ROSENBROCK, KKT, CORNER, HOLE, START_FAILS, PLATEAU, DOUBLE_WELL, LOG_BOWL };
 
 static tl_status
 fn(void *vc, const double *x, double *f, double *c, int *ok, tl_error *err)
@@ -56,6 +56,10 @@ fn(void *vc, const double *x, double *f, double *c, int *ok, tl_error *err)
 	case DOUBLE_WELL:
 		/* two minima, f' = 4x^3 - 4x + 0.3 = 0 near -1.04 (the lower) and 0.96 */
 		*f = (x[0] * x[0] - 1) * (x[0] * x[0] - 1) + 0.3 * x[0];
+		break;
+	case LOG_BOWL:
+		/* a bowl in log10 x, minimum at x = 100 (a stiffness over decades) */
+		*f = (log10(x[0]) - 2) * (log10(x[0]) - 2);
 		break;
 	case PLATEAU:
 		/* y does not matter above 0.5, as a head-restraint height the head meets anyway */
@@ -347,6 +351,43 @@ test_starts(void)
 	CHECK(tl_optimise(&p, &r, &err) == TL_ERR_INVALID, "too many starts refused");
 }
 
+/*
+ * A value on a log scale (tl_opt_problem.scale): the search steps in log10 x,
+ * so a bowl in log10 x over [1, 1e4] is a quadratic in the unit coordinate;
+ * from the top end it finds x = 100, and its neighbours are +-near of the
+ * range in log10 (100 x 10^(+-0.02 x 4)); a log range from 0 is refused.
+ */
+static void
+test_log_scale(void)
+{
+	tl_opt_problem p;
+	tl_opt_result r;
+	tl_error err;
+	ctx k;
+	long b, lo, hi;
+
+	setup(&p, &k, LOG_BOWL, 1);
+	p.lo[0] = 1;
+	p.hi[0] = 1e4;
+	p.scale[0] = TL_SCALE_LOG;
+	p.x0[0] = 1e4;
+	p.budget = 200;
+	CHECK(tl_optimise(&p, &r, &err) == TL_OK, "log bowl: %s", err.text);
+	b = r.best;
+	CHECK(fabs(log10(r.run[b].x[0]) - 2) < 1e-2, "log bowl: minimum at %g, not 100",
+	      r.run[b].x[0]);
+	lo = r.near_lo[0];
+	hi = r.near_hi[0];
+	CHECK(lo >= 0 && hi >= 0 &&
+		      fabs(log10(r.run[hi].x[0]) - log10(r.run[b].x[0]) - 0.08) < 1e-9 &&
+		      fabs(log10(r.run[b].x[0]) - log10(r.run[lo].x[0]) - 0.08) < 1e-9,
+	      "log bowl: the neighbours are not 0.02 of the four decades away");
+	tl_opt_result_done(&r);
+	p.lo[0] = 0;
+	CHECK(tl_optimise(&p, &r, &err) == TL_ERR_INVALID && strstr(err.text, "log scale"),
+	      "a log range from 0 taken: %s", err.text);
+}
+
 int
 main(void)
 {
@@ -357,5 +398,6 @@ main(void)
 	test_hole();
 	test_plateau();
 	test_limits();
+	test_log_scale();
 	return check_done("test_optimise");
 }

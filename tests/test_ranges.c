@@ -34,6 +34,11 @@ test_shipped_file(tl_ranges *rg, tl_seat *s, tl_model *m, const char *ranges)
 			      v <= r->high * (1 + 1e-12 * (r->high > 0 ? 1 : -1)),
 		      "%s = %g lies in its documented range [%g, %g]", r->name, v, r->low, r->high);
 		CHECK(r->source[0] == '[', "range %s says its source label: %s", r->name, r->source);
+		/* a range over more than two decades is sampled log-uniform: uniform, its
+		 * lowest decade would get under 1 % of a study's runs */
+		CHECK(!(r->low > 0 && r->high / r->low > 100) || r->scale == TL_SCALE_LOG,
+		      "range %s spans %.3g decades on a linear scale", r->name,
+		      log10(r->high / r->low));
 	}
 }
 
@@ -143,6 +148,13 @@ test_errors(void)
 	expect_error("[range z]\nfile = seat\nsection = zone a, zone b, zone c\nkey = s_max, s_min\n"
 		     "low = 1\nhigh = 2\nsource = [E]\n",
 		     "range 'z': [zone] has no numeric key ''");
+	snprintf(t, sizeof t, "%ssection = backrest\nkey = frame_stiffness\nlow = 1\nhigh = 2\n"
+		 "scale = logarithmic\nsource = [E]\n", head);
+	expect_error(t, "test-ranges.ini:7: range 'x': scale must be 'linear' or 'log', not "
+		     "'logarithmic'");
+	snprintf(t, sizeof t, "%ssection = seat\nkey = pivot_x\nlow = -0.1\nhigh = 0.1\n"
+		 "scale = log\nsource = [E]\n", head);
+	expect_error(t, "test-ranges.ini:7: range 'x': a log scale needs low > 0 (low is -0.1)");
 	expect_error("[ranges]\n", ":1: expected [range NAME], not [ranges]");
 	expect_error("[range a]\nfile = seat\nsection = seat\nkey = pivot_x\nlow = 1\nhigh = 2\n",
 		     ":1: range 'a': missing key 'source'");

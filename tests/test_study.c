@@ -408,6 +408,106 @@ test_abc(void)
 }
 
 /*
+ * Log-uniform values (tl_range.scale = TL_SCALE_LOG): the map and its
+ * inverse; a grid in geometric progression; a Latin hypercube stratified in
+ * log10 (n = 3 over three decades: one point in each); a Sobol sample whose
+ * mean is the log-uniform mean (b - a) / ln(b/a); the refusals; two names of
+ * one value refused.
+ */
+static void
+test_log_scale(void)
+{
+	tl_study s;
+	tl_error err;
+	tl_range a = unit_range("a"), b = unit_range("b"), c = unit_range("c");
+	double sum = 0;
+
+	CHECK_REL("log scale at 0", tl_scale_at(TL_SCALE_LOG, 2, 200, 0), 2, 1e-15);
+	CHECK(tl_scale_at(TL_SCALE_LOG, 2, 200, 1) == 200, "log scale at 1 is high exactly");
+	CHECK_REL("log scale at 1/2: the geometric mean", tl_scale_at(TL_SCALE_LOG, 2, 200, 0.5),
+		  20, 1e-14);
+	CHECK_REL("log scale inverse", tl_scale_unit(TL_SCALE_LOG, 2, 200, 20), 0.5, 1e-14);
+	CHECK_REL("linear scale at 1/4", tl_scale_at(TL_SCALE_LINEAR, 2, 202, 0.25), 52, 1e-15);
+	a.scale = b.scale = c.scale = TL_SCALE_LOG;
+	tl_study_init(&s, TL_DESIGN_GRID);
+	CHECK(tl_study_add(&s, &a, 3.3e3, 3.3e6, 4, &err) == TL_OK, "%s", err.text);
+	CHECK(tl_study_build(&s, &err) == TL_OK && s.nruns == 4, "log grid: %s", err.text);
+	CHECK(tl_study_point(&s, 0)[0] == 3.3e3 && tl_study_point(&s, 1)[0] == 3.3e4 &&
+		      tl_study_point(&s, 2)[0] == 3.3e5 && tl_study_point(&s, 3)[0] == 3.3e6,
+	      "log grid levels %.17g %.17g %.17g %.17g (a decade each, to 15 digits)",
+	      tl_study_point(&s, 0)[0], tl_study_point(&s, 1)[0], tl_study_point(&s, 2)[0],
+	      tl_study_point(&s, 3)[0]);
+	tl_study_done(&s);
+
+	tl_study_init(&s, TL_DESIGN_LHS);
+	s.n = 3;
+	s.seed = 7;
+	tl_study_add(&s, &a, 1, 1000, 0, &err);
+	CHECK(tl_study_build(&s, &err) == TL_OK, "log lhs: %s", err.text);
+	{
+		int seen[3] = { 0 };
+		for (long r = 0; r < 3; r++) {
+			int d = (int)floor(log10(tl_study_point(&s, r)[0]));
+			if (d >= 0 && d < 3)
+				seen[d]++;
+		}
+		CHECK(seen[0] == 1 && seen[1] == 1 && seen[2] == 1,
+		      "log lhs: not one point a decade (%d %d %d)", seen[0], seen[1], seen[2]);
+	}
+	tl_study_done(&s);
+
+	tl_study_init(&s, TL_DESIGN_SOBOL);
+	s.n = 4096;
+	tl_study_add(&s, &a, 1, 1000, 0, &err);
+	CHECK(tl_study_build(&s, &err) == TL_OK, "log sobol: %s", err.text);
+	for (long r = 0; r < s.nruns; r++)
+		sum += tl_study_point(&s, r)[0];
+	CHECK_REL("log-uniform mean (b - a) / ln(b/a)", sum / s.nruns, 999 / log(1000.0), 2e-3);
+	tl_study_done(&s);
+
+	tl_study_init(&s, TL_DESIGN_LHS);
+	CHECK(tl_study_add(&s, &a, 0, 10, 0, &err) == TL_ERR_INVALID && strstr(err.text, "LOW > 0"),
+	      "a log range from 0 taken: %s", err.text);
+	tl_study_done(&s);
+
+	/* two names of one value: the second would overwrite the first in every run */
+	a = unit_range("backset");
+	b = unit_range("seat.head_restraint.backset");
+	a.nsections = b.nsections = 1;
+	snprintf(a.section[0], sizeof a.section[0], "head_restraint");
+	snprintf(b.section[0], sizeof b.section[0], "head_restraint");
+	snprintf(a.key[0], sizeof a.key[0], "backset");
+	snprintf(b.key[0], sizeof b.key[0], "backset");
+	tl_study_init(&s, TL_DESIGN_GRID);
+	CHECK(tl_study_add(&s, &a, 0.02, 0.08, 3, &err) == TL_OK, "%s", err.text);
+	CHECK(tl_study_add(&s, &b, 0.02, 0.08, 3, &err) == TL_ERR_INVALID &&
+		      strstr(err.text, "one value, varied twice"),
+	      "two names of one value taken: %s", err.text);
+	tl_study_done(&s);
+
+	/* the header's description, and its mark read back */
+	{
+		char buf[512];
+		a = unit_range("recliner");
+		a.nsections = 1;
+		a.file = TL_RANGE_SEAT;
+		snprintf(a.section[0], sizeof a.section[0], "backrest");
+		snprintf(a.key[0], sizeof a.key[0], "recliner_stiffness");
+		a.low = 3300;
+		a.high = 3.3e6;
+		a.scale = TL_SCALE_LOG;
+		tl_study_format_vary(&a, 4, buf, sizeof buf);
+		CHECK(strcmp(buf, "recliner=3300:3300000:4:log") == 0, "vary text '%s'", buf);
+		tl_study_format_value(&a, buf, sizeof buf);
+		CHECK(tl_study_value_is_log(buf) && strstr(buf, " from 3300 to 3300000 ") != NULL,
+		      "value text '%s'", buf);
+		a.scale = TL_SCALE_LINEAR;
+		tl_study_format_value(&a, buf, sizeof buf);
+		CHECK(!tl_study_value_is_log(buf), "a linear value read as log: '%s'", buf);
+	}
+}
+
+/*
  * The Wilson score interval against Newcombe 1998 (Stat Med 17:857), Table
  * I, method 3, to the four decimals printed there: 81/263 -> 0.2553 to
  * 0.3662, 15/148 -> 0.0624 to 0.1605, 0/20 -> 0 to 0.1611, 1/29 -> 0.0061
@@ -448,5 +548,6 @@ main(void)
 	test_csv();
 	test_abc();
 	test_wilson();
+	test_log_scale();
 	return check_done("test_study");
 }

@@ -216,7 +216,7 @@ sweep_format_header(const tl_study *s, const sweep_args *a, const sweep_inputs *
 {
 	size_t size = 0;
 	FILE *fp = open_memstream(text, &size);
-	char d[256], lo[40], hi[40];
+	char d[256], line[4 * TL_RANGE_TEXT_MAX];
 	int rc = 0;
 
 	if (fp == NULL)
@@ -242,12 +242,10 @@ sweep_format_header(const tl_study *s, const sweep_args *a, const sweep_inputs *
 		fprintf(fp, " --base %s", s->base_random ? "random" : "sobol");
 	fprintf(fp, " --torso %s", a->ntorso == 2 ? "both" : torso_name(a->torso[0]));
 	for (int i = 0; i < s->nvars; i++) {
-		tl_csv_real_exact(s->var[i].range.low, lo, sizeof lo);
-		tl_csv_real_exact(s->var[i].range.high, hi, sizeof hi);
-		fprintf(fp, " --vary '%s=%s:%s", s->var[i].range.name, lo, hi);
-		if (s->design == TL_DESIGN_GRID)
-			fprintf(fp, ":%d", s->var[i].levels);
-		fputc('\'', fp);
+		tl_study_format_vary(&s->var[i].range,
+				     s->design == TL_DESIGN_GRID ? s->var[i].levels : 0, line,
+				     sizeof line);
+		fprintf(fp, " --vary '%s'", line);
 	}
 	fprintf(fp, " --rate %.10g --duration %.10g --tol %.10g\n", a->rate, a->duration, a->tol);
 	if ((rc = file_line(fp, "model", in->model.path)) == 0 &&
@@ -263,15 +261,8 @@ sweep_format_header(const tl_study *s, const sweep_args *a, const sweep_inputs *
 	tl_study_format_design(s, d, sizeof d);
 	fprintf(fp, "# design: %s\n", d);
 	for (int i = 0; i < s->nvars; i++) {
-		const tl_range *r = &s->var[i].range;
-		const char *unit = tl_range_unit(r);
-		tl_csv_real_exact(r->low, lo, sizeof lo);
-		tl_csv_real_exact(r->high, hi, sizeof hi);
-		fprintf(fp, "# value %s: %s [%s]", r->name, tl_range_file_name(r->file),
-			r->section[0]);
-		for (int k = 1; k < r->nsections; k++)
-			fprintf(fp, ", [%s]", r->section[k]);
-		fprintf(fp, " %s from %s to %s%s%s\n", r->key[0], lo, hi, unit[0] ? " " : "", unit);
+		tl_study_format_value(&s->var[i].range, line, sizeof line);
+		fprintf(fp, "# value %s\n", line);
 	}
 	fprintf(fp, "# metric units:");
 	for (size_t r = 0; r < tl_metric_ndefs; r++)

@@ -180,7 +180,7 @@ const cli_command cli_commands[] = {
 	  "      --rate HZ, --duration MS, --tol TOL  as for impact\n" },
 	{ "sweep", cmd_sweep,
 	  "sweep [-m MODEL] [-s SEAT] [-p PULSE] [--torso flexible|rigid|both] "
-	  "[--design grid|lhs|sobol|saltelli] [--vary NAME[=LOW:HIGH[:N]]]... [--ranges[=FILE]] "
+	  "[--design grid|lhs|sobol|saltelli] [--vary NAME[=LOW:HIGH[:N]][:log]]... [--ranges[=FILE]] "
 	  "[--levels N] [-n N] [--seed S] [--base sobol|random] [-j N] [--shard K/N] "
 	  "[-o FILE [--force] | --resume FILE] [--rate HZ] [--duration MS] [--tol TOL] | "
 	  "sweep --merge FILE... [-o FILE [--force]] | "
@@ -203,6 +203,7 @@ const cli_command cli_commands[] = {
 	  "                       model:segment/head.stiffness; torsolab-model(5)), in the\n"
 	  "                       file's unit; LOW:HIGH default to its documented range;\n"
 	  "                       N levels on a grid (default --levels)\n"
+	  "                       a last :log samples it log-uniform (NAME=log: its range)\n"
 	  "      --ranges[=FILE]  vary every range of a ranges file (default paper-seat); the\n"
 	  "                       file where --vary looks up names\n"
 	  "      --levels N       grid levels of a --vary without :N (default 5)\n"

@@ -141,6 +141,7 @@ typedef struct sweep_study_in {
 	char **names;              /* ncols column names */
 	char **fld;                /* the fields of the row last split */
 	int nc, k;                 /* columns, varied values */
+	unsigned char log_value[TL_STUDY_MAX_VARS];  /* value i sampled log-uniform */
 	char *cbuf, *rbuf;
 } sweep_study_in;
 /* Open path: 0, or an exit status after its message (nothing to close then). */

@@ -425,7 +425,7 @@ range_at(const sweep_inputs *in, const tl_range *r)
 	return NULL;
 }
 
-/* --vary NAME[=LOW:HIGH[:N]] into the study. */
+/* --vary NAME[=LOW:HIGH[:N]][:log|:linear] (or NAME=log) into the study. */
 static int
 add_vary(const char *spec, const sweep_args *a, const sweep_inputs *in, tl_study *s)
 {
@@ -436,10 +436,10 @@ add_vary(const char *spec, const sweep_args *a, const sweep_inputs *in, tl_study
 	tl_range r;
 	tl_error err;
 	double low, high;
-	int levels = a->levels;
+	int levels = a->levels, bounds_given = 0;
 
 	if (len == 0 || len >= sizeof name)
-		return cli_usage(CMD, "--vary '%s': NAME[=LOW:HIGH[:N]]", spec);
+		return cli_usage(CMD, "--vary '%s': NAME[=LOW:HIGH[:N]][:log]", spec);
 	memcpy(name, spec, len);
 	name[len] = '\0';
 	known = find_range(in, name);
@@ -454,15 +454,29 @@ add_vary(const char *spec, const sweep_args *a, const sweep_inputs *in, tl_study
 	} else if ((known = range_at(in, &r)) != NULL) {
 		r.low = known->low;
 		r.high = known->high;
+		r.scale = known->scale;
 	}
 	low = r.low;
 	high = r.high;
 	if (eq) {
-		char *p, *q;
-		int nf;
+		char *last;
 		if (strlen(eq + 1) >= sizeof rest)
 			return cli_usage(CMD, "--vary '%s': too long", spec);
 		snprintf(rest, sizeof rest, "%s", eq + 1);
+		/* a last field log or linear: the scale (NAME=log keeps the range's bounds) */
+		last = strrchr(rest, ':');
+		last = last ? last + 1 : rest;
+		if (tl_scale_parse(last, &r.scale) == 0) {
+			if (last == rest)
+				rest[0] = '\0';
+			else
+				last[-1] = '\0';
+		}
+		bounds_given = rest[0] != '\0';
+	}
+	if (bounds_given) {
+		char *p, *q;
+		int nf;
 		p = strchr(rest, ':');
 		q = p ? strchr(p + 1, ':') : NULL;
 		if (p)

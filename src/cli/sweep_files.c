@@ -200,6 +200,13 @@ sweep_study_open(const char *path, sweep_study_in *s)
 	}
 	strcpy(s->cbuf, s->f.columns);
 	tl_csv_split(s->cbuf, s->names, s->nc, TL_CSV_QUOTES);
+	for (int i = 0; i < s->k && i < TL_STUDY_MAX_VARS && 1 + i < s->nc; i++) {
+		char want[TL_NAME_MAX + 16];
+		const char *h;
+		snprintf(want, sizeof want, "# value %s: ", s->names[1 + i]);
+		h = tl_study_file_header(&s->f, want);
+		s->log_value[i] = h && tl_study_value_is_log(h);
+	}
 	return 0;
 }
 
@@ -314,7 +321,7 @@ print_sobol(const sweep_args *a, const tl_design_info *di, char **names, const d
  */
 static int
 print_src(const tl_design_info *di, char **names, const double *val, const signed char *ok,
-	  int nc, int k)
+	  int nc, int k, const unsigned char *log_value)
 {
 	tl_error err;
 
@@ -329,6 +336,9 @@ print_src(const tl_design_info *di, char **names, const double *val, const signe
 	printf("# standardised regression coefficients SRC_i = b_i sd(x_i)/sd(y) of the "
 	       "least-squares fit y = b0 + sum b_i x_i over the runs that ended ok; "
 	       "meaningful when R2 is near 1 (Saltelli et al. 2008, The Primer, 1.2.5)\n");
+	for (int i = 0; i < k; i++)
+		if (log_value[i])
+			printf("# %s is log-uniform: its x_i is log10 of the value\n", names[1 + i]);
 	printf("metric,value,SRC,R2,runs,note\n");
 	for (int c = k + 1; c < nc - 1; c++) {
 		long m = 0;
@@ -336,8 +346,11 @@ print_src(const tl_design_info *di, char **names, const double *val, const signe
 		for (long r = 0; r < di->nruns; r++) {
 			if (ok[r] != 1 || isnan(val[(size_t)r * nc + c]))
 				continue;
+			/* a log-uniform value enters the fit as its logarithm, the
+			 * variable it is uniform in */
 			for (int i = 0; i < k; i++)
-				x[(size_t)m * k + i] = val[(size_t)r * nc + 1 + i];
+				x[(size_t)m * k + i] = log_value[i] ? log10(val[(size_t)r * nc + 1 + i])
+								    : val[(size_t)r * nc + 1 + i];
 			y[m++] = val[(size_t)r * nc + c];
 		}
 		if (m == 0)
@@ -409,7 +422,7 @@ sweep_analyse(const sweep_args *a)
 	if (in.di.design == TL_DESIGN_SALTELLI)
 		rc = print_sobol(a, &in.di, in.names, val, ok, nc, k);
 	else
-		rc = print_src(&in.di, in.names, val, ok, nc, k);
+		rc = print_src(&in.di, in.names, val, ok, nc, k, in.log_value);
 	if (rc != 0)
 		goto done;
 	if (fflush(stdout) != 0)
@@ -530,26 +543,44 @@ sweep_accept(const sweep_args *a)
 		dist[n] = d.patterns ? d.distance : NAN;
 		acc[n++] = (signed char)d.accept;
 	}
+	/* a log-uniform value is summarised in log10 (its uniform variable): its bins
+	 * are equal in log10, its median_in_range too; printed back in its unit
+	 * (the mean as the geometric mean, the sd in decades) */
+	for (int i = 0; i < k; i++)
+		if (in.log_value[i]) {
+			lo[i] = log10(lo[i]);
+			hi[i] = log10(hi[i]);
+			for (long r = 0; r < n; r++)
+				x[(size_t)r * k + i] = log10(x[(size_t)r * k + i]);
+		}
 	if (tl_abc_summarise(n, k, x, acc, lo, hi, a->bins, &abc, &err) != TL_OK) {
 		rc = cli_fail(&err);
 		goto done;
 	}
 	printf("# torsolab sweep --accept %s: %s\n", a->accept, in.design_line + 2);
 	printf("# rejection ABC (Pritchard et al. 1999; Beaumont et al. 2002): prior = the "
-	       "study's uniform ranges; accepted = both rotation patterns the paper's and "
+	       "study's uniform (or log-uniform) ranges; accepted = both rotation patterns the paper's and "
 	       "D = max(|T1 peak points|, |T1 slope points|) / %g, |C1-T1 mm| / %g <= 1\n",
 	       a->abc_tol.points, a->abc_tol.c1t1_mm);
 	printf("# accepted: %ld of %ld runs that ended ok (%.4g %%); %ld failed, left out\n",
 	       abc.naccepted, abc.nruns - abc.nfailed, abc.fraction * 100, abc.nfailed);
+	for (int i = 0; i < k; i++)
+		if (in.log_value[i])
+			printf("# %s is log-uniform: its bins and median_in_range are in log10 of "
+			       "the value, its mean is the geometric mean, its sd in decades\n",
+			       names[1 + i]);
 	printf("value,prior_low,prior_high,accepted,mean,sd,min,q05,q25,median,q75,q95,max,"
 	       "median_in_range\n");
 	for (int i = 0; i < k; i++) {
 		const tl_abc_value *v = &abc.v[i];
+		int lg = in.log_value[i];
+#define BACK(u) (lg ? pow(10.0, (u)) : (u))
 		tl_csv_put_text(stdout, names[1 + i]);
-		printf(",%.6g,%.6g,%ld", lo[i], hi[i], abc.naccepted);
+		printf(",%.6g,%.6g,%ld", BACK(lo[i]), BACK(hi[i]), abc.naccepted);
 		if (abc.naccepted > 0) {
-			printf(",%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f\n", v->mean, v->sd,
-			       v->min, v->q[0], v->q[1], v->q[2], v->q[3], v->q[4], v->max,
+			printf(",%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f\n", BACK(v->mean),
+			       v->sd, BACK(v->min), BACK(v->q[0]), BACK(v->q[1]), BACK(v->q[2]),
+			       BACK(v->q[3]), BACK(v->q[4]), BACK(v->max),
 			       (v->q[2] - lo[i]) / (hi[i] - lo[i]));
 		} else {
 			printf(",,,,,,,,,,\n");
@@ -560,9 +591,11 @@ sweep_accept(const sweep_args *a)
 		for (int i = 0; i < k; i++)
 			for (int b = 0; b < a->bins; b++) {
 				double w = (hi[i] - lo[i]) / a->bins;
+				int lg = in.log_value[i];
 				tl_csv_put_text(stdout, names[1 + i]);
-				printf(",%d,%.6g,%.6g,%ld,%ld\n", b, lo[i] + b * w, lo[i] + (b + 1) * w,
-				       abc.v[i].prior_bin[b], abc.v[i].post_bin[b]);
+				printf(",%d,%.6g,%.6g,%ld,%ld\n", b, BACK(lo[i] + b * w),
+				       BACK(lo[i] + (b + 1) * w), abc.v[i].prior_bin[b],
+				       abc.v[i].post_bin[b]);
 			}
 	}
 	/* the closest runs with the paper's patterns, by D */
@@ -588,11 +621,14 @@ sweep_accept(const sweep_args *a)
 		for (long i = 0; i < m && i < ACCEPT_CLOSEST; i++) {
 			long r = order[i];
 			printf("%ld,%ld,%.4f", i + 1, runs[r], dist[r]);
-			for (int j = 0; j < k; j++)
-				printf(",%.6g", x[(size_t)r * k + j]);
+			for (int j = 0; j < k; j++) {
+				int lg = in.log_value[j];
+				printf(",%.6g", BACK(x[(size_t)r * k + j]));
+			}
 			printf("\n");
 		}
 	}
+#undef BACK
 	if (fflush(stdout) != 0)
 		rc = TL_EXIT_CANTCREAT;
 done:

@@ -346,6 +346,7 @@ sweep_optimise(const sweep_args *a)
 	for (int i = 0; i < s.nvars; i++) {
 		p.lo[i] = s.var[i].range.low;
 		p.hi[i] = s.var[i].range.high;
+		p.scale[i] = s.var[i].range.scale;
 		/* the start: the files' value (the core clamps it into the range) */
 		if (tl_range_get_in(&s.var[i].range, &in->seat, &in->model, &in->pulse, &p.x0[i],
 				    &err) != TL_OK) {

@@ -55,6 +55,26 @@ typedef struct opt_state {
 	tl_error *err;
 } opt_state;
 
+
+/* Value i at unit coordinate u (0..1) and back: linear, or log for a log scale. */
+static double
+unit_value(const tl_opt_problem *p, int i, double u)
+{
+	if (u >= 1)
+		return p->hi[i];
+	if (p->scale[i] == TL_SCALE_LOG)
+		return tl_scale_at(TL_SCALE_LOG, p->lo[i], p->hi[i], u);
+	return p->lo[i] + u * (p->hi[i] - p->lo[i]);
+}
+
+static double
+value_unit(const tl_opt_problem *p, int i, double x)
+{
+	if (p->scale[i] == TL_SCALE_LOG)
+		return tl_scale_unit(TL_SCALE_LOG, p->lo[i], p->hi[i], x);
+	return (x - p->lo[i]) / (p->hi[i] - p->lo[i]);
+}
+
 static void
 to_x(const tl_opt_problem *p, const double *u, double *x, double *outside)
 {
@@ -69,7 +89,7 @@ to_x(const tl_opt_problem *p, const double *u, double *x, double *outside)
 			o += (v - 1) * (v - 1);
 			v = 1;
 		}
-		x[i] = v >= 1 ? p->hi[i] : p->lo[i] + v * (p->hi[i] - p->lo[i]);
+		x[i] = unit_value(p, i, v);
 	}
 	*outside = o;
 }
@@ -100,8 +120,11 @@ find_run(const opt_state *s, const double *x)
 	for (long k = 0; k < s->r->nruns; k++) {
 		int same = 1;
 		for (int i = 0; i < s->p->n && same; i++)
-			same = fabs(s->r->run[k].x[i] - x[i]) <=
-			       TL_OPT_SAME * (s->p->hi[i] - s->p->lo[i]);
+			same = s->p->scale[i] == TL_SCALE_LOG
+				       ? fabs(value_unit(s->p, i, s->r->run[k].x[i]) -
+					      value_unit(s->p, i, x[i])) <= TL_OPT_SAME
+				       : fabs(s->r->run[k].x[i] - x[i]) <=
+						 TL_OPT_SAME * (s->p->hi[i] - s->p->lo[i]);
 		if (same)
 			return k;
 	}
@@ -240,6 +263,11 @@ check_problem(const tl_opt_problem *p, tl_error *err)
 			return tl_error_set(err, TL_ERR_INVALID,
 					    "optimise: value %d: range [%g, %g], start %g", i + 1,
 					    p->lo[i], p->hi[i], p->x0[i]);
+	for (int i = 0; i < p->n; i++)
+		if (p->scale[i] == TL_SCALE_LOG && !(p->lo[i] > 0))
+			return tl_error_set(err, TL_ERR_INVALID,
+					    "optimise: value %d: a log scale needs a range above 0",
+					    i + 1);
 	for (int j = 0; j < p->ncons; j++)
 		if (!isfinite(p->bound[j]))
 			return tl_error_set(err, TL_ERR_INVALID, "optimise: constraint %d: bound %g",
@@ -353,7 +381,8 @@ tl_optimise(const tl_opt_problem *p, tl_opt_result *r, tl_error *err)
 	s.fs = 1;
 	s.mu = TL_OPT_MU0;
 	for (int i = 0; i < p->n; i++) {
-		u[i] = (p->x0[i] - p->lo[i]) / (p->hi[i] - p->lo[i]);
+		double x0 = p->x0[i] < p->lo[i] ? p->lo[i] : p->x0[i] > p->hi[i] ? p->hi[i] : p->x0[i];
+		u[i] = value_unit(p, i, x0);
 		u[i] = u[i] < 0 ? 0 : u[i] > 1 ? 1 : u[i];
 	}
 	/* the start first, as given (clamped): its metric is the scale, and a start that
@@ -387,7 +416,7 @@ tl_optimise(const tl_opt_problem *p, tl_opt_result *r, tl_error *err)
 			/* the next Sobol point of the box, run as this start's first point */
 			gsl_qrng_get(qrng, u);
 			for (int i = 0; i < p->n; i++)
-				x[i] = p->lo[i] + u[i] * (p->hi[i] - p->lo[i]);
+				x[i] = unit_value(p, i, u[i]);
 			first = evaluate(&s, x, 0, p->budget);
 			if (s.st != TL_OK || s.stop)
 				break;
@@ -415,7 +444,7 @@ tl_optimise(const tl_opt_problem *p, tl_opt_result *r, tl_error *err)
 				}
 			b = k == 0 ? first : s.sbest;
 			for (int i = 0; i < p->n; i++)
-				u[i] = (r->run[b].x[i] - p->lo[i]) / (p->hi[i] - p->lo[i]);
+				u[i] = value_unit(p, i, r->run[b].x[i]);
 			int end = simplex_round(&s, u, step);
 			r->start_end[a] = end;
 			r->start_best[a] = s.sbest;
@@ -453,10 +482,15 @@ tl_optimise(const tl_opt_problem *p, tl_opt_result *r, tl_error *err)
 			continue;
 		for (int side = 0; side < 2; side++) {
 			long best = r->best, k;
-			double d = (side ? 1 : -1) * p->near * (p->hi[i] - p->lo[i]);
 			memcpy(x, r->run[best].x, (size_t)p->n * sizeof *x);
-			x[i] += d;
-			x[i] = x[i] < p->lo[i] ? p->lo[i] : x[i] > p->hi[i] ? p->hi[i] : x[i];
+			if (p->scale[i] == TL_SCALE_LOG) {
+				/* +-near of the range in its unit coordinate */
+				double v = value_unit(p, i, x[i]) + (side ? 1 : -1) * p->near;
+				x[i] = v <= 0 ? p->lo[i] : unit_value(p, i, v);
+			} else {
+				x[i] += (side ? 1 : -1) * p->near * (p->hi[i] - p->lo[i]);
+				x[i] = x[i] < p->lo[i] ? p->lo[i] : x[i] > p->hi[i] ? p->hi[i] : x[i];
+			}
 			if (x[i] == r->run[best].x[i])
 				continue;
 			k = evaluate(&s, x, -1, -1);

@@ -65,6 +65,7 @@
 #ifndef TL_OPTIMISE_H
 #define TL_OPTIMISE_H
 
+#include "ranges.h"
 #include "status.h"
 
 #define TL_OPT_MAX_VARS 40
@@ -90,6 +91,8 @@ typedef tl_status (*tl_opt_fn)(void *ctx, const double *x, double *f, double *c,
 typedef struct tl_opt_problem {
 	int n;                         /* values, 1 .. TL_OPT_MAX_VARS */
 	double lo[TL_OPT_MAX_VARS], hi[TL_OPT_MAX_VARS];  /* lo < hi */
+	tl_scale scale[TL_OPT_MAX_VARS];  /* the unit coordinates of value i: linear, or
+	                                     log (lo > 0; the search steps in log x) */
 	double x0[TL_OPT_MAX_VARS];    /* the start (clamped into the box) */
 	int ncons;                     /* 0 .. TL_OPT_MAX_CONS */
 	double bound[TL_OPT_MAX_CONS];

@@ -13,6 +13,7 @@
 
 #include <stddef.h>
 #include <stdio.h>
+#include <math.h>
 #include <string.h>
 
 const char *
@@ -135,6 +136,7 @@ typedef struct raw_range {
 	char section[TL_RANGE_TEXT_MAX];
 	char key[TL_RANGE_TEXT_MAX];
 	double low, high;
+	char scale[TL_NAME_MAX];
 	char source[TL_RANGE_TEXT_MAX];
 } raw_range;
 
@@ -150,10 +152,48 @@ static const tl_param range_params[] = {
 	  "lower end of the documented range, in the file's unit" },
 	{ "high", TL_PT_REAL, "", 1, -1e15, 1e15, 0, TL_PF_REQUIRED, R(high), 0,
 	  "upper end of the documented range" },
+	{ "scale", TL_PT_NAME, "", 1, 0, 0, 0, 0, R(scale), TL_NAME_MAX,
+	  "linear (default) or log: how a study samples the range (log-uniform, low > 0)" },
 	{ "source", TL_PT_TEXT, "", 1, 0, 0, 0, TL_PF_REQUIRED, R(source), TL_RANGE_TEXT_MAX,
 	  "where the range comes from" },
 };
 #undef R
+
+const char *
+tl_scale_name(tl_scale sc)
+{
+	return sc == TL_SCALE_LOG ? "log" : "linear";
+}
+
+int
+tl_scale_parse(const char *name, tl_scale *sc)
+{
+	if (strcmp(name, "linear") == 0)
+		*sc = TL_SCALE_LINEAR;
+	else if (strcmp(name, "log") == 0)
+		*sc = TL_SCALE_LOG;
+	else
+		return -1;
+	return 0;
+}
+
+double
+tl_scale_at(tl_scale sc, double low, double high, double u)
+{
+	if (u >= 1.0)
+		return high;
+	if (sc == TL_SCALE_LOG)
+		return exp(log(low) + u * (log(high) - log(low)));
+	return low + u * (high - low);
+}
+
+double
+tl_scale_unit(tl_scale sc, double low, double high, double x)
+{
+	if (sc == TL_SCALE_LOG)
+		return (log(x) - log(low)) / (log(high) - log(low));
+	return (x - low) / (high - low);
+}
 
 /*
  * Long on purpose: one pass over the file's sections, each key checked with
@@ -223,6 +263,17 @@ tl_ranges_read(const char *path, tl_ranges *out, tl_error *err)
 		if (!(r->low < r->high)) {
 			st = tl_error_at(err, TL_ERR_INVALID, path, tl_ini_find(sec, "high")->line,
 					 "%s: high must be above low", what);
+			break;
+		}
+		if (raw.scale[0] && tl_scale_parse(raw.scale, &r->scale) != 0) {
+			st = tl_error_at(err, TL_ERR_INVALID, path, tl_ini_find(sec, "scale")->line,
+					 "%s: scale must be 'linear' or 'log', not '%s'", what,
+					 raw.scale);
+			break;
+		}
+		if (r->scale == TL_SCALE_LOG && !(r->low > 0.0)) {
+			st = tl_error_at(err, TL_ERR_INVALID, path, tl_ini_find(sec, "scale")->line,
+					 "%s: a log scale needs low > 0 (low is %g)", what, r->low);
 			break;
 		}
 		/* the keys, then the sections, comma separated; each section a

@@ -23,6 +23,9 @@
  *                                                  every section, or one
  *                                                  key for all)
  *     low = VALUE, high = VALUE                    the range, in the file's unit
+ *     scale = linear | log                         how a study samples it
+ *                                                  (optional, default linear;
+ *                                                  log: log-uniform, low > 0)
  *     source = TEXT                                where the range comes from
  * A list of sections sets the same value in each (the three suspended foam
  * zones, say, or the top of one zone and the bottom of the next, with the
@@ -53,6 +56,25 @@
 #define TL_RANGE_MAX_SECTIONS 8
 #define TL_RANGE_TEXT_MAX 256
 
+/*
+ * How a study spreads its points over a range: linear, uniform in the value;
+ * log, uniform in its logarithm (log-uniform: each decade of a range that
+ * spans decades gets the same share; the recliner's 3.3e3-3.3e6, where a
+ * uniform draw falls below 3.3e4 once in a hundred).
+ */
+typedef enum tl_scale { TL_SCALE_LINEAR, TL_SCALE_LOG } tl_scale;
+
+/* "linear", "log"; parse: 0, or -1 for another name. */
+const char *tl_scale_name(tl_scale sc);
+int tl_scale_parse(const char *name, tl_scale *sc);
+/*
+ * The value at unit coordinate u (0..1) of [low, high] on scale sc: low + u
+ * (high - low), or low (high/low)^u (low > 0); u = 1 gives high exactly.
+ * tl_scale_unit is its inverse (x in [low, high] to u).
+ */
+double tl_scale_at(tl_scale sc, double low, double high, double u);
+double tl_scale_unit(tl_scale sc, double low, double high, double x);
+
 /* The files, numbered as paramref.h numbers them. */
 typedef enum tl_range_file {
 	TL_RANGE_SEAT = TL_PREF_FILE_SEAT,
@@ -67,6 +89,7 @@ typedef struct tl_range {
 	char section[TL_RANGE_MAX_SECTIONS][4 * TL_NAME_MAX + 2];  /* "zone upper" */
 	char key[TL_RANGE_MAX_SECTIONS][TL_NAME_MAX];          /* the key in each */
 	double low, high;             /* file units */
+	tl_scale scale;               /* how a study samples it (low > 0 for log) */
 	char source[TL_RANGE_TEXT_MAX];
 	int line;
 } tl_range;

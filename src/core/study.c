@@ -98,21 +98,57 @@ tl_study_init(tl_study *s, tl_design d)
 	s->seed = 1;
 }
 
+/*
+ * x to 15 significant digits: a log grid's levels come from exp and log, a
+ * few units in the last place from the round numbers of a geometric
+ * progression (3.3e3 x 10 as 32999.99999999998); this puts them back where
+ * a reader expects them, within the 1e-15 that no figure can resolve.
+ */
+static double
+round_sig15(double x)
+{
+	double e, f;
+
+	if (!(x != 0.0) || !isfinite(x))
+		return x;
+	e = floor(log10(fabs(x)));
+	f = pow(10.0, 14.0 - e);
+	/* exact when both are powers of ten within double's range of integers */
+	return isfinite(x * f) && fabs(x * f) < 9e15 ? round(x * f) / f : x;
+}
+
 tl_status
 tl_study_add(tl_study *s, const tl_range *r, double low, double high, int levels,
 	     tl_error *err)
 {
 	tl_study_var *v;
 
-	for (int i = 0; i < s->nvars; i++)
-		if (strcmp(s->var[i].range.name, r->name) == 0)
+	for (int i = 0; i < s->nvars; i++) {
+		const tl_range *o = &s->var[i].range;
+		if (strcmp(o->name, r->name) == 0)
 			return tl_error_set(err, TL_ERR_INVALID, "'%s' is varied twice", r->name);
+		/* two names of one value (backset, seat.head_restraint.backset): the
+		 * second would overwrite the first in every run */
+		if (o->file == r->file)
+			for (int a = 0; a < o->nsections; a++)
+				for (int b = 0; b < r->nsections; b++)
+					if (strcmp(o->section[a], r->section[b]) == 0 &&
+					    strcmp(o->key[a], r->key[b]) == 0)
+						return tl_error_set(
+							err, TL_ERR_INVALID,
+							"'%s' and '%s' both set [%s] %s: one value, "
+							"varied twice", o->name, r->name, r->section[b],
+							r->key[b]);
+	}
 	if (s->nvars == TL_STUDY_MAX_VARS)
 		return tl_error_set(err, TL_ERR_INVALID, "more than %d varied values",
 				    TL_STUDY_MAX_VARS);
 	if (!(isfinite(low) && isfinite(high) && low < high))
 		return tl_error_set(err, TL_ERR_INVALID, "'%s': LOW %g must be below HIGH %g",
 				    r->name, low, high);
+	if (r->scale == TL_SCALE_LOG && !(low > 0.0))
+		return tl_error_set(err, TL_ERR_INVALID, "'%s': a log scale needs LOW > 0 (LOW %g)",
+				    r->name, low);
 	v = &s->var[s->nvars++];
 	v->range = *r;
 	v->range.low = low;
@@ -228,8 +264,11 @@ tl_study_build(tl_study *s, tl_error *err)
 				int l = (int)(rest % v->levels);
 				rest /= v->levels;
 				s->x[(size_t)r * k + i] =
-					l == v->levels - 1
-						? v->range.high
+					l == v->levels - 1 ? v->range.high
+					: v->range.scale == TL_SCALE_LOG
+						? round_sig15(tl_scale_at(TL_SCALE_LOG, v->range.low,
+									  v->range.high,
+									  (double)l / (v->levels - 1)))
 						: v->range.low + l * (v->range.high - v->range.low) /
 								 (v->levels - 1);
 			}
@@ -274,7 +313,8 @@ tl_study_build(tl_study *s, tl_error *err)
 		for (int i = 0; i < k; i++) {
 			const tl_range *g = &s->var[i].range;
 			double *x = &s->x[(size_t)r * k + i];
-			*x = g->low + *x * (g->high - g->low);
+			*x = g->scale == TL_SCALE_LOG ? tl_scale_at(g->scale, g->low, g->high, *x)
+						      : g->low + *x * (g->high - g->low);
 		}
 	s->nruns = nruns;
 	return TL_OK;
@@ -290,6 +330,48 @@ tl_study_format_design(const tl_study *s, char *buf, size_t size)
 	if (s->design == TL_DESIGN_SALTELLI && len > 0 && (size_t)len < size)
 		snprintf(buf + len, size - (size_t)len, " base=%s",
 			 s->base_random ? "random" : "sobol");
+}
+
+void
+tl_study_format_vary(const tl_range *r, int levels, char *buf, size_t size)
+{
+	char lo[40], hi[40], n[24] = "";
+
+	tl_csv_real_exact(r->low, lo, sizeof lo);
+	tl_csv_real_exact(r->high, hi, sizeof hi);
+	if (levels > 0)
+		snprintf(n, sizeof n, ":%d", levels);
+	snprintf(buf, size, "%s=%s:%s%s%s", r->name, lo, hi, n,
+		 r->scale == TL_SCALE_LOG ? ":log" : "");
+}
+
+void
+tl_study_format_value(const tl_range *r, char *buf, size_t size)
+{
+	char lo[40], hi[40];
+	const char *unit = tl_range_unit(r);
+	size_t len;
+
+	tl_csv_real_exact(r->low, lo, sizeof lo);
+	tl_csv_real_exact(r->high, hi, sizeof hi);
+	snprintf(buf, size, "%s: %s [%s]", r->name, tl_range_file_name(r->file), r->section[0]);
+	for (int k = 1; k < r->nsections; k++) {
+		len = strlen(buf);
+		snprintf(buf + len, size - len, ", [%s]", r->section[k]);
+	}
+	len = strlen(buf);
+	snprintf(buf + len, size - len, " %s from %s to %s%s%s%s", r->key[0], lo, hi,
+		 unit[0] ? " " : "", unit, r->scale == TL_SCALE_LOG ? TL_STUDY_LOG_MARK : "");
+}
+
+int
+tl_study_value_is_log(const char *value_line)
+{
+	size_t n = strlen(value_line), m = strlen(TL_STUDY_LOG_MARK);
+
+	/* the mark ends the description; the application's files add "(label); on screen X" */
+	return strstr(value_line, TL_STUDY_LOG_MARK " (") != NULL ||
+	       (n >= m && strcmp(value_line + n - m, TL_STUDY_LOG_MARK) == 0);
 }
 
 tl_status

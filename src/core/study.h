@@ -35,7 +35,9 @@
  *             j (k + 2) + 1 is B_j, run j (k + 2) + 2 + i is (A_B^i)_j:
  *             each base row's k + 2 runs are consecutive, so any complete set
  *             of rows is analysable.  nruns = n (k + 2).
- * A unit value u in [0,1) maps to low + u (high - low) (uniform).
+ * A unit value u in [0,1) maps to low + u (high - low) (uniform), or for a
+ * range on a log scale (tl_range.scale) to low (high/low)^u (log-uniform;
+ * a grid's levels then stand in geometric progression).
  *
  * Generator: xoshiro256** 1.0 (Blackman & Vigna 2018, "Scrambled linear
  * pseudorandom number generators", ACM TOMS 47:36), its state filled from the
@@ -140,6 +142,18 @@ void tl_study_done(tl_study *s);
  * (grid: n is the run count; base only for saltelli).
  */
 void tl_study_format_design(const tl_study *s, char *buf, size_t size);
+
+/*
+ * A varied value as the command line gives it, "NAME=LOW:HIGH[:N][:log]"
+ * (levels N when levels > 0; :log for a log scale), and as a study file's
+ * header describes it, "NAME: seat [backrest] mass from 8 to 12 kg" with
+ * ", log-uniform" after a log range (tl_study_value_is_log reads that back
+ * from the text after "# value ").  Bounds with tl_csv_real_exact's digits.
+ */
+void tl_study_format_vary(const tl_range *r, int levels, char *buf, size_t size);
+void tl_study_format_value(const tl_range *r, char *buf, size_t size);
+#define TL_STUDY_LOG_MARK ", log-uniform"
+int tl_study_value_is_log(const char *value_line);
 
 /* What a "# design:" line says (the text after "design: "). */
 typedef struct tl_design_info {

@@ -29,6 +29,7 @@ tl_sweep_table_done(tl_sweep_table *t)
 		for (int c = 0; c < t->ncols; c++)
 			free(t->unit[c]);
 	free(t->unit);
+	free(t->logscale);
 	free(t->name);
 	free(t->namebuf);
 	free(t->run);
@@ -69,8 +70,16 @@ read_units(const tl_study_file *f, tl_sweep_table *t)
 		char want[TL_FIG_TEXT_MAX + 16];
 		if (c >= 1 && c <= t->nvars) {
 			const char *h, *fr;
+			char line[TL_FIG_TEXT_MAX * 4];
 			snprintf(want, sizeof want, "# value %s: ", nm);
 			h = tl_study_file_header(f, want);
+			if (h && tl_study_value_is_log(h)) {
+				/* the unit ends before the mark */
+				size_t n = strlen(h) - strlen(TL_STUDY_LOG_MARK);
+				t->logscale[c] = 1;
+				snprintf(line, sizeof line, "%.*s", (int)(n < sizeof line ? n : sizeof line - 1), h);
+				h = line;
+			}
 			fr = h ? strstr(h, " from ") : NULL;
 			while (fr && strstr(fr + 1, " from "))
 				fr = strstr(fr + 1, " from ");
@@ -139,13 +148,14 @@ tl_sweep_table_read(const tl_study_file *f, tl_sweep_table *t, tl_error *err)
 	t->nrows = f->nrows;
 	t->name = calloc((size_t)nc, sizeof *t->name);
 	t->unit = calloc((size_t)nc, sizeof *t->unit);
+	t->logscale = calloc((size_t)nc, 1);
 	t->namebuf = malloc(strlen(f->columns) + 1);
 	t->run = malloc(((size_t)f->nrows + 1) * sizeof *t->run);
 	t->val = malloc(((size_t)f->nrows + 1) * (size_t)nc * sizeof *t->val);
 	t->ok = calloc((size_t)f->nrows + 1, 1);
 	seen = calloc((size_t)t->design.nruns + 1, 1);
 	fld = malloc((size_t)nc * sizeof *fld);
-	if (!t->name || !t->unit || !t->namebuf || !t->run || !t->val || !t->ok || !seen || !fld) {
+	if (!t->name || !t->unit || !t->logscale || !t->namebuf || !t->run || !t->val || !t->ok || !seen || !fld) {
 		st = tl_error_set(err, TL_ERR_NOMEM, "out of memory");
 		goto fail;
 	}
@@ -326,6 +336,7 @@ tl_sweepfig_scatter(const tl_sweep_table *t, const char *metric, const char *val
 	if ((p = tl_figure_add_panel(fig, "", err)) == NULL)
 		goto fail;
 	tl_axis_set(&p->x, t->name[xc], t->unit[xc]);
+	p->x.log = t->logscale[xc];
 	p->legend_pos = TL_LEGEND_BELOW;
 	{
 		const char *dot = strchr(t->name[col[0]], '.');

@@ -31,6 +31,8 @@ typedef struct tl_sweep_table {
 	int nvars, ncols;         /* columns: run, nvars values, metrics..., status */
 	char **name;              /* ncols column names (in namebuf) */
 	char **unit;              /* ncols units ("" when unknown; owned strings) */
+	unsigned char *logscale;  /* ncols: 1 for a value sampled log-uniform (its "# value"
+	                             line ends ", log-uniform"): its axes are log */
 	long nrows;
 	long *run;                /* nrows run numbers */
 	double *val;              /* nrows x ncols, NaN where empty or not a number */

@@ -36,6 +36,7 @@ tui_sweep_range(tl_range *r, double current, const tl_param *p, const tl_ranges 
 			const char *base = strrchr(ranges->path, '/');
 			r->low = g->low;
 			r->high = g->high;
+			r->scale = g->scale;
 			snprintf(from, size, "%s of %s", g->name, base ? base + 1 : ranges->path);
 			return TL_OK;
 		}
@@ -111,7 +112,11 @@ modal_sweep(tui_sweep *sw)
 		for (int i = 0; i < sw->nmodal; i++)
 			sw->fn[k][i] = sw->zeta[k][i] = NAN;
 	for (int i = 0; i < sw->nmodal; i++) {
-		double v = sw->range.low + i * (sw->range.high - sw->range.low) / (sw->nmodal - 1);
+		double v = sw->range.scale == TL_SCALE_LOG
+				   ? tl_scale_at(TL_SCALE_LOG, sw->range.low, sw->range.high,
+						 (double)i / (sw->nmodal - 1))
+				   : sw->range.low + i * (sw->range.high - sw->range.low) /
+							     (sw->nmodal - 1);
 		int osc = 0;
 		sw->modal_x[i] = v;
 		*m = *sw->model;
@@ -364,6 +369,8 @@ panel_x(tl_panel *pn, const tui_sweep *sw, tl_error *err)
 	if (sw->current > hi)
 		hi = sw->current + 0.02 * (sw->current - lo);
 	tl_axis_set(&pn->x, sw->label, sw->unit);
+	/* a log-uniform range is swept in geometric steps: a log axis spaces them evenly */
+	pn->x.log = sw->range.scale == TL_SCALE_LOG && lo > 0;
 	tl_axis_range(&pn->x, lo, hi);
 	pn->legend = 0;   /* the screen's header says which line is which */
 	return tl_panel_add_marker(pn, 1, sw->current, "now", err) ? 0 : -1;
@@ -613,7 +620,7 @@ write_row(FILE *fp, long run, const tui_sweep_point *pt)
 tl_status
 tui_sweep_write_csv(const tui_sweep *sw, const char *path, int overwrite, tl_error *err)
 {
-	char *text = NULL, lo[40], hi[40];
+	char *text = NULL, lo[40], line[4 * TL_RANGE_TEXT_MAX];
 	size_t size = 0;
 	FILE *fp;
 	tl_status st;
@@ -623,15 +630,12 @@ tui_sweep_write_csv(const tui_sweep *sw, const char *path, int overwrite, tl_err
 	fp = open_memstream(&text, &size);
 	if (fp == NULL)
 		return tl_error_set(err, TL_ERR_NOMEM, "out of memory for the CSV");
-	tl_csv_real_exact(sw->range.low, lo, sizeof lo);
-	tl_csv_real_exact(sw->range.high, hi, sizeof hi);
 	fprintf(fp, "# torsolab %s application sweep: the rows of the command below "
 		"(torsolab(1), SWEEP FILES), for the model and seat on screen\n", PACKAGE_VERSION);
-	fprintf(fp, "# command: torsolab sweep --design grid --torso both --vary '%s=%s:%s:%d'\n",
-		sw->range.name, lo, hi, sw->npoints);
-	fprintf(fp, "# value %s: %s [%s] %s from %s to %s%s%s (%s); on screen ", sw->range.name,
-		tl_range_file_name(sw->range.file), sw->range.section[0], sw->range.key[0], lo, hi,
-		sw->unit[0] ? " " : "", sw->unit, sw->label);
+	tl_study_format_vary(&sw->range, sw->npoints, line, sizeof line);
+	fprintf(fp, "# command: torsolab sweep --design grid --torso both --vary '%s'\n", line);
+	tl_study_format_value(&sw->range, line, sizeof line);
+	fprintf(fp, "# value %s (%s); on screen ", line, sw->label);
 	tl_csv_real_exact(sw->current, lo, sizeof lo);
 	fprintf(fp, "%s\n", lo);
 	fprintf(fp, "# points: %d of %d%s\n", sw->done, sw->npoints,
