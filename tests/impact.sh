@@ -188,6 +188,20 @@ run impact -p "$TMPD/backward.csv" --duration 100
 expect_status 1 "a pulse pushing the seat rearward: no T1 peak"
 expect_stderr_line "T1 x-acceleration (T1 frame, CFC 60) never rises above zero in this run" \
 	"no-peak message"
+# the shipped table pulse reversed: the torso leaves the backrest and its
+# T1 channel shows the filter's ringing (about 4e-3 m/s^2 against a 98 m/s^2
+# pulse), which is no peak either (metrics.h TL_METRICS_RISE_SHARE), in
+# impact and in a study's row alike
+awk -F, '/^[0-9]/ { printf "%s,%.3f\n", $1, -$2; next } { print }' \
+	"$top_srcdir/data/pulses/example-table.csv" >"$TMPD/reversed.csv"
+run impact -p "$TMPD/reversed.csv"
+expect_status 1 "the table pulse reversed: no T1 peak"
+expect_stderr_line "never rises to a peak in this run" "reversed-pulse message"
+run sweep -p "$TMPD/reversed.csv" --vary backset=0.03:0.05:2 -o "$TMPD/rev.csv"
+expect_status 0 "a study of the reversed pulse"
+checks=$((checks + 1))
+[ "$(grep '^0,' "$TMPD/rev.csv" | cut -d, -f3-7)" = ",,,," ] ||
+	fail "a study row gives the reversed pulse a T1 peak: $(grep '^0,' "$TMPD/rev.csv" | cut -c1-80)"
 printf 'time_s,accel_g\n0,0\n0.3,0\n' >"$TMPD/nothing.csv"
 run impact -p "$TMPD/nothing.csv" --duration 100
 expect_status 1 "no pulse: no rise"

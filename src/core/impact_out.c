@@ -148,7 +148,7 @@ _Static_assert(CH_FIXED + MAXB <= MAXCH, "room for the fixed channels and the ro
  * kinds of run).
  */
 static const int figure_channels_kept[] = {
-	CH_TIME, CH_T1_AX, CH_T1_AZ, CH_T1_AX_SLED, CH_HEAD_AX, CH_T1_DX, CH_T1_DZ,
+	CH_TIME, CH_SLED_AX, CH_T1_AX, CH_T1_AZ, CH_T1_AX_SLED, CH_HEAD_AX, CH_T1_DX, CH_T1_DZ,
 	CH_HEAD_VX, CH_C1T1_DX, CH_C1T1_VX, CH_C1T1_DX_SLED, CH_C1T1_VX_SLED, CH_HEAD_TORSO,
 	CH_HEAD_ROT, CH_TORSO_ROT, CH_BACK_ROT, CH_F_HR, CH_NECK_FX, CH_NECK_FZ, CH_NECK_MY,
 	CH_E_ERR,

@@ -265,11 +265,13 @@ filtered_channel(const tl_impact *w, const char *name)
 #define RISE_PREFIX "rise slope: "   /* how tl_crit_rise's messages start */
 
 static tl_status
-rise(const double *x, int ns, double dt, const char *what, tl_rise *r, tl_error *err)
+rise(const double *x, int ns, double dt, double pulse_peak, const char *what, tl_rise *r,
+     tl_error *err)
 {
 	tl_extrema e;
 	tl_error e2;
 	tl_status st = tl_crit_extrema(x, (size_t)ns, dt, &e, &e2);
+	double floor_share = TL_METRICS_RISE_SHARE * pulse_peak;
 
 	if (st != TL_OK)
 		return tl_error_set(err, st, "%s: %s", what, e2.text);
@@ -278,6 +280,15 @@ rise(const double *x, int ns, double dt, const char *what, tl_rise *r, tl_error 
 				    "%s never rises above zero in this run (largest %.2g m/s^2 at "
 				    "%.1f ms, round-off below %g): it has no peak, so no rise slope",
 				    what, e.max, e.t_max * 1e3, TL_METRICS_ACCEL_ROUNDOFF);
+	/* a largest value at the run's last sample is a rise the run cut short
+	 * (reported as at the end), not noise, however small yet */
+	if (!(e.max > floor_share) && e.t_max < (ns - 1.5) * dt)
+		return tl_error_set(err, TL_ERR_UNDEFINED,
+				    "%s never rises to a peak in this run (largest %.2g m/s^2 at "
+				    "%.1f ms, under %g %% of the pulse's %.3g m/s^2; a pulse that "
+				    "pushes the seat rearward, say): no rise slope",
+				    what, e.max, e.t_max * 1e3, 100 * TL_METRICS_RISE_SHARE,
+				    pulse_peak);
 	st = tl_crit_rise(x, (size_t)ns, dt, r, &e2);
 	if (st == TL_ERR_INVALID) {
 		const char *why = e2.text;
@@ -312,7 +323,7 @@ compute(const tl_impact *w, int raw, tl_impact_metrics *m, tl_error *err)
 {
 	const int ns = tl_impact_nsamples(w);
 	const double dt = 1.0 / tl_impact_rate(w);
-	double *a, *t1, *fx, *my, *work;
+	double *a, *t1, *fx, *my, *work, pulse_peak;
 	size_t nwork = 0;
 	prefilt pf;
 	tl_extrema e;
@@ -350,11 +361,22 @@ compute(const tl_impact *w, int raw, tl_impact_metrics *m, tl_error *err)
 	m->neck_my_max = m->neck_my_min = NAN;
 	m->nic.max = m->nic.t_max = NAN;
 	m->nkm.max = NAN;
+	/* the pulse's size: the floor of a T1 peak that is a response to it */
+	{
+		int c = tl_impact_find_channel(w, "sled_ax");
+		pulse_peak = 0;
+		if (c >= 0) {
+			column(w, c, a);
+			for (int i = 0; i < ns; i++)
+				pulse_peak = fmax(pulse_peak, fabs(a[i]));
+		}
+	}
 	if (HAVE("t1_ax") && (st = GET("t1_ax", t1)) == TL_OK)
-		st = rise(t1, ns, dt, "T1 x-acceleration (T1 frame, CFC 60)", &m->t1_rise, err);
+		st = rise(t1, ns, dt, pulse_peak, "T1 x-acceleration (T1 frame, CFC 60)",
+			  &m->t1_rise, err);
 	if (HAVE("t1_ax_sled") && (st = GET("t1_ax_sled", a)) == TL_OK)
-		st = rise(a, ns, dt, "T1 x-acceleration (along sled x, CFC 60)", &m->t1_sled_rise,
-			  err);
+		st = rise(a, ns, dt, pulse_peak, "T1 x-acceleration (along sled x, CFC 60)",
+			  &m->t1_sled_rise, err);
 	if (HAVE("t1_az") && (st = EXT("t1_az")) == TL_OK)
 		m->t1_az_max = e.max;
 	if (st == TL_OK && (st = EXT("c1_t1_dx")) == TL_OK) {

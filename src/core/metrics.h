@@ -69,6 +69,16 @@
  */
 #define TL_METRICS_ACCEL_ROUNDOFF 1e-6
 
+/*
+ * Nor is a T1 "peak" below this share of the pulse's largest acceleration
+ * (the sled channel's |max|): a pulse that pushes the seat rearward leaves
+ * the torso off the backrest, and what its T1 channel shows, 4e-3 m/s^2
+ * against a 98 m/s^2 pulse, is the filter's ringing, not a response; a rear
+ * impact's T1 peaks near the sled's (0.5 to 1.5 times it).  Unless that
+ * largest value is the run's last sample: a run shorter than the rise.
+ */
+#define TL_METRICS_RISE_SHARE 0.01
+
 typedef enum tl_rot_pattern {
 	TL_ROT_NONE,                   /* never beyond the threshold */
 	TL_ROT_RETRACTION_ONLY,        /* positive only */
