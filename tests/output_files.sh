@@ -117,4 +117,47 @@ checks=$((checks + 1))
 expect_same "$d/fig-target.png" target "plot -o --force onto a symlink leaves its target"
 expect_no_temporary "$d" "plot -o"
 
+# ---- devices and FIFOs: written in place, never replaced, no --force ----
+# (as root a rename over /dev/full replaced the device by a regular file)
+run impact --duration 20 --csv /dev/null
+expect_status 0 "impact --csv /dev/null without --force"
+checks=$((checks + 1))
+[ -c /dev/null ] || fail "/dev/null is no longer a character device"
+run impact --duration 20 --csv /dev/full
+expect_status 73 "impact --csv /dev/full: the write fails"
+expect_stderr_line "/dev/full: write failed" "the full device's message"
+checks=$((checks + 1))
+[ -c /dev/full ] || fail "/dev/full is no longer a character device"
+mkfifo "$d/pipe"
+cat "$d/pipe" >"$d/from-pipe.csv" &
+reader=$!
+run impact --duration 20 --csv "$d/pipe"
+expect_status 0 "impact --csv to a FIFO"
+wait "$reader"
+checks=$((checks + 1))
+[ -p "$d/pipe" ] || fail "the FIFO was replaced"
+checks=$((checks + 1))
+head -1 "$d/from-pipe.csv" | grep -q '^time_s,' || fail "the FIFO's reader got no CSV"
+rm -f "$d/pipe"
+
+# ---- sweep --analyse / --accept -o FILE: the same rules ----
+run sweep --vary backset=0.03:0.05:2 --torso both -o "$d/study.csv"
+expect_status 0 "a small study"
+run sweep --analyse "$d/study.csv" -o "$d/an.csv"
+expect_status 0 "--analyse -o"
+checks=$((checks + 1))
+head -1 "$d/an.csv" | grep -q '^# torsolab sweep --analyse' || fail "--analyse -o wrote no report"
+checks=$((checks + 1))
+[ -s "$TMPD/out" ] && fail "--analyse -o also printed to standard output"
+run sweep --analyse "$d/study.csv" -o "$d/an.csv"
+expect_status 73 "--analyse -o onto an existing file"
+run sweep --accept "$d/study.csv" -o "$d/acc.csv"
+expect_status 0 "--accept -o"
+checks=$((checks + 1))
+grep -q '^# accepted: ' "$d/acc.csv" || fail "--accept -o wrote no report"
+run sweep --analyse "$d/study.csv" -o /dev/full
+expect_status 73 "--analyse -o /dev/full"
+expect_stderr_line "/dev/full: write failed" "--analyse -o /dev/full: its message"
+expect_no_temporary "$d" "sweep reports"
+
 finish

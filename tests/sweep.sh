@@ -190,6 +190,15 @@ expect_status 65 "accept a one-torso study"
 expect_stderr_line "--accept needs a study of both torsos" "accept says why"
 run sweep --accept both.csv --abc-points 0
 expect_status 2 "accept with a zero tolerance"
+# options that do nothing in a mode are refused, not ignored
+for opts in "--analyse both.csv --levels 3" "--merge both.csv --vary backset" \
+	"--accept both.csv --seed 3" "--vary backset --bootstrap 10" \
+	"--analyse both.csv --bins 3" "--vary backset --abc-mm 5"; do
+	# shellcheck disable=SC2086  # a list of options
+	run sweep $opts
+	expect_status 2 "sweep $opts"
+	expect_stderr_line "does not apply to" "sweep $opts: its message"
+done
 run sweep --accept both.csv --analyse both.csv
 expect_status 2 "accept and analyse together"
 

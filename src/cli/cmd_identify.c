@@ -580,7 +580,7 @@ cmd_identify(int argc, char **argv)
 			  "(add --force to do so)", out);
 		return TL_EXIT_CANTCREAT;
 	}
-	if (out && !force && tl_file_present(out)) {
+	if (out && !force && tl_file_present(out) && !tl_file_stream(out)) {
 		cli_error("identify: %s exists; refusing to replace it (add --force to do so)", out);
 		return TL_EXIT_CANTCREAT;
 	}

@@ -550,12 +550,16 @@ cmd_impact(int argc, char **argv)
 
 	if ((rc = impact_parse_args("impact", argc, argv, &a)) != 0)
 		return rc;
+	/* both want the standard output: the CSV would drown the metrics, or they it */
+	if (a.csv && strcmp(a.csv, "-") == 0 && a.metrics)
+		return cli_usage("impact", "--csv - and --metrics both write to standard output: "
+				 "give --csv a file");
 	if ((rc = impact_load_inputs("impact", &a, &in)) != 0) {
 		tl_pulse_done(&in.pulse);
 		return rc;
 	}
 	to_stdout = a.csv && strcmp(a.csv, "-") == 0;
-	if (a.csv && !to_stdout && !a.force && tl_file_present(a.csv)) {
+	if (a.csv && !to_stdout && !a.force && tl_file_present(a.csv) && !tl_file_stream(a.csv)) {
 		/* refused before the run; tl_file_atomic_commit checks again */
 		cli_error("%s: %s; --force replaces it", a.csv, TL_FILE_EXISTS_TEXT);
 		tl_pulse_done(&in.pulse);

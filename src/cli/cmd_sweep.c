@@ -702,6 +702,48 @@ done:
 	return rc;
 }
 
+/*
+ * A report on a finished file (--analyse, --accept) to -o FILE: its standard
+ * output pointed at the atomic write's temporary file (fileio.h) while fn
+ * prints, committed when fn succeeds, removed when it fails; without -o,
+ * fn prints to standard output.  An exit status.
+ */
+static int
+report_to_output(const sweep_args *a, int (*fn)(const sweep_args *))
+{
+	tl_atomic_file af;
+	tl_error err;
+	int saved, rc;
+
+	if (a->out == NULL)
+		return fn(a);
+	if (tl_file_atomic_begin(&af, a->out, a->force, &err) != TL_OK)
+		return cli_fail_write(&err);
+	fflush(stdout);
+	saved = dup(STDOUT_FILENO);
+	if (saved < 0 || dup2(fileno(af.fp), STDOUT_FILENO) < 0) {
+		if (saved >= 0)
+			close(saved);
+		tl_file_atomic_abort(&af);
+		cli_error("%s: cannot write: %s", a->out, strerror(errno));
+		return TL_EXIT_CANTCREAT;
+	}
+	rc = fn(a);
+	if ((fflush(stdout) != 0 || ferror(stdout)) && (rc == 0 || rc == TL_EXIT_CANTCREAT)) {
+		cli_error("%s: write failed: %s", a->out, strerror(errno ? errno : EIO));
+		rc = TL_EXIT_CANTCREAT;
+	}
+	/* the failure was the file's, told above: not the real standard output's */
+	clearerr(stdout);
+	dup2(saved, STDOUT_FILENO);
+	close(saved);
+	if (rc != 0)
+		tl_file_atomic_abort(&af);
+	else if (tl_file_atomic_commit(&af, &err) != TL_OK)
+		rc = cli_fail_write(&err);
+	return rc;
+}
+
 int
 cmd_sweep(int argc, char **argv)
 {
@@ -713,9 +755,9 @@ cmd_sweep(int argc, char **argv)
 	if (a.merge)
 		return sweep_merge(&a, argc - optind, argv + optind);
 	if (a.analyse)
-		return sweep_analyse(&a);
+		return report_to_output(&a, sweep_analyse);
 	if (a.accept)
-		return sweep_accept(&a);
+		return report_to_output(&a, sweep_accept);
 	if (a.optimise)
 		return sweep_optimise(&a);
 	return do_sweep(&a);

@@ -65,6 +65,55 @@ parse_long(const char *opt, const char *arg, long lo, long hi, long *out)
 	return 0;
 }
 
+/* "--NAME" of an option's code (its first long name), for messages. */
+static const char *
+option_name(const struct option *lo, int code, char *buf, size_t size)
+{
+	for (int i = 0; lo[i].name; i++)
+		if (lo[i].val == code) {
+			snprintf(buf, size, "--%s", lo[i].name);
+			return buf;
+		}
+	snprintf(buf, size, "-%c", code);
+	return buf;
+}
+
+/*
+ * Options that do nothing in the mode given are refused, not ignored (an
+ * --analyse with --levels, a study with --bootstrap): a mode on a finished
+ * file takes only its own options and -o/--force; a study and --optimise
+ * take none of the file modes'.  0, or TL_EXIT_USAGE after the message.
+ */
+static int
+options_of_mode(const sweep_args *a, const struct option *lo, const int *given, int ngiven)
+{
+	static const int merge_opts[] = { OPT_MERGE, OPT_OUT, OPT_FORCE, 0 };
+	static const int analyse_opts[] = { OPT_ANALYSE, OPT_BOOT, OPT_CONF, OPT_SEED,
+					    OPT_CRITERION, OPT_OUT, OPT_FORCE, 0 };
+	static const int accept_opts[] = { OPT_ACCEPT, OPT_ABC_POINTS, OPT_ABC_MM, OPT_BINS,
+					   OPT_OUT, OPT_FORCE, 0 };
+	static const int file_only[] = { OPT_BOOT, OPT_CONF, OPT_ABC_POINTS, OPT_ABC_MM, OPT_BINS,
+					 OPT_CRITERION, 0 };
+	const int *allowed = a->merge ? merge_opts : a->analyse ? analyse_opts
+					: a->accept ? accept_opts : NULL;
+	const char *mode = a->merge ? "--merge" : a->analyse ? "--analyse" : a->accept ? "--accept"
+			 : a->optimise ? "--optimise" : "a study";
+	char name[64];
+
+	for (int g = 0; g < ngiven; g++) {
+		int ok = allowed == NULL;
+		const int *list = allowed ? allowed : file_only;
+		for (int i = 0; list[i]; i++)
+			if (list[i] == given[g])
+				ok = allowed != NULL;
+		if (!ok)
+			return cli_usage(CMD, "%s does not apply to %s%s", option_name(lo, given[g], name,
+									 sizeof name),
+					 mode, allowed ? " (it reads a finished study file)" : "");
+	}
+	return 0;
+}
+
 /*
  * Long on purpose: one getopt case per option of sweep (a table in code), then
  * the checks across options.
@@ -114,7 +163,7 @@ sweep_parse_args(int argc, char **argv, sweep_args *a)
 		{ NULL, 0, NULL, 0 }
 	};
 	long v;
-	int c;
+	int c, given[256], ngiven = 0;
 	long cores = sysconf(_SC_NPROCESSORS_ONLN);
 	tl_impact_opts lib;
 
@@ -144,6 +193,8 @@ sweep_parse_args(int argc, char **argv, sweep_args *a)
 	optind = 1;
 	opterr = 0;
 	while ((c = getopt_long(argc, argv, ":m:s:p:j:o:n:h", longopts, NULL)) != -1) {
+		if (ngiven < (int)(sizeof given / sizeof given[0]))
+			given[ngiven++] = c;
 		switch (c) {
 		case 'm': a->mo.model = optarg; break;
 		case OPT_SEAT: a->seat = optarg; break;
@@ -324,6 +375,8 @@ sweep_parse_args(int argc, char **argv, sweep_args *a)
 		return cli_usage(CMD, "--criterion belongs to --analyse FILE");
 	if (a->merge + (a->analyse != NULL) + (a->resume != NULL) + (a->accept != NULL) > 1)
 		return cli_usage(CMD, "--merge, --analyse, --accept and --resume go alone");
+	if ((c = options_of_mode(a, longopts, given, ngiven)) != 0)
+		return c;
 	if (!a->merge && optind < argc)
 		return cli_usage(CMD, "unexpected argument '%s'%s", argv[optind],
 				 a->optimise ? " (a metric goes --optimise=METRIC)" : "");

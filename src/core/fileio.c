@@ -99,6 +99,14 @@ new_file_mode(const char *path)
 	return 0644 & ~mask;
 }
 
+int
+tl_file_stream(const char *path)
+{
+	struct stat sb;
+
+	return stat(path, &sb) == 0 && (S_ISCHR(sb.st_mode) || S_ISFIFO(sb.st_mode));
+}
+
 tl_status
 tl_file_atomic_begin(tl_atomic_file *af, const char *path, int overwrite, tl_error *err)
 {
@@ -109,6 +117,19 @@ tl_file_atomic_begin(tl_atomic_file *af, const char *path, int overwrite, tl_err
 	af->tmp = NULL;
 	af->path = path;
 	af->overwrite = overwrite;
+	/* a device or a FIFO (/dev/null, /dev/stdout, a pipe's name) is written in
+	 * place, as a stream: there is no file to keep or replace, and renaming
+	 * a temporary over it would put a regular file where the device was */
+	if (tl_file_stream(path)) {
+		fd = open(path, O_WRONLY | O_NOCTTY | O_CLOEXEC);
+		if (fd < 0 || (af->fp = fdopen(fd, "w")) == NULL) {
+			int e = errno;
+			if (fd >= 0)
+				close(fd);
+			return tl_error_at(err, TL_ERR_IO, path, 0, "cannot open: %s", strerror(e));
+		}
+		return TL_OK;
+	}
 	if (!overwrite && tl_file_present(path))
 		return tl_error_at(err, TL_ERR_IO, path, 0, "%s", TL_FILE_EXISTS_TEXT);
 	af->tmp = malloc(plen + sizeof TL_FILE_TMP_SUFFIX + 6);
@@ -214,7 +235,7 @@ tl_file_atomic_commit(tl_atomic_file *af, tl_error *err)
 		bad = 1;
 		e = EIO;
 	}
-	if (!bad && fsync(fileno(fp)) != 0) {
+	if (!bad && af->tmp != NULL && fsync(fileno(fp)) != 0) {
 		bad = 1;
 		e = errno;
 	}
@@ -226,6 +247,8 @@ tl_file_atomic_commit(tl_atomic_file *af, tl_error *err)
 		tl_file_atomic_abort(af);
 		return tl_error_at(err, TL_ERR_IO, af->path, 0, "write failed: %s", strerror(e));
 	}
+	if (af->tmp == NULL)   /* a device or FIFO, written in place */
+		return TL_OK;
 	st = take_name(af->tmp, af->path, af->overwrite, &e, err);
 	if (st == TL_OK) {
 		free(af->tmp);

@@ -36,7 +36,9 @@ tl_status tl_text_check_nul(const char *buf, size_t len, const char *filename, t
  * replaced by the new file, never written through.  The new file gets mode
  * 0644 minus the umask, or the mode of the regular file it replaces.  On any
  * failure (a full disk) the old file is left as it was and no temporary
- * file remains.
+ * file remains.  A character device or FIFO at path (/dev/null, /dev/stdout,
+ * a named pipe) is written in place as a stream, without overwrite: there
+ * is nothing to replace, and a rename would put a file where it was.
  */
 tl_status tl_file_write_atomic(const char *path, const char *data, size_t len, int overwrite,
 			       tl_error *err);
@@ -131,6 +133,13 @@ int tl_file_exists(const char *path);
  * replace anything.
  */
 int tl_file_present(const char *path);
+
+/*
+ * 1 if path is a character device or a FIFO (stat, a symlink followed): an
+ * output written in place as a stream, which replaces nothing (so needs no
+ * --force), else 0.
+ */
+int tl_file_stream(const char *path);
 
 /* 1 if a and b both exist and are the same file (device and inode), else 0. */
 int tl_file_same(const char *a, const char *b);
