@@ -58,10 +58,10 @@ sed -n 502p "$TMPD/h.csv" | grep -q '^0.05,' || fail "last sample at 0.05 s: $(s
 
 run impact --duration 20 --csv -
 expect_status 0 "impact --csv - (stdout)"
+expect_line "$TMPD/out" 1 "$(head -1 "$TMPD/h.csv")" "stdout CSV has the same header"
 run impact --duration 20 --csv - --metrics
 expect_status 2 "impact --csv - --metrics: both to stdout"
 expect_stderr_line "both write to standard output" "--csv - --metrics: its message"
-expect_line "$TMPD/out" 1 "$(head -1 "$TMPD/h.csv")" "stdout CSV has the same header"
 
 # the memory cap (issue 14 item 10): refused at once, in one line, before
 # anything is allocated or integrated (about 14 GB otherwise)
