@@ -86,6 +86,17 @@ expect_stdout "Against the paper" "compare states the goal"
 expect_stdout "mean slope between 10 % and 90 % of the peak on the rising edge" \
 	"compare defines the slope"
 
+# a ranges file by a bare name in the current directory, as -s, -p and
+# sweep --ranges= take theirs (it was looked for among the shipped ones only)
+mkdir "$TMPD/here"
+awk '/^\[range backset\]/ { on = 1 } /^\[range / && !/backset/ { on = 0 } on' \
+	"$top_srcdir/data/ranges/paper-seat.ini" >"$TMPD/here/one.ini"
+(cd "$TMPD/here" && "$TORSOLAB" compare --sensitivity=one.ini --csv --duration 150) \
+	>"$TMPD/out" 2>"$TMPD/err"
+status=$?
+expect_status 0 "compare --sensitivity=FILE in the current directory"
+expect_stdout 'backset,0.02,m,' "its one range at its low end"
+
 # one-at-a-time sensitivity over the shipped ranges
 run compare --sensitivity --csv --duration 150
 expect_status 0 "compare --sensitivity --csv"

@@ -78,6 +78,16 @@ int cli_fail_write(const tl_error *err);
 /* Exit status for a status code. */
 int cli_exit_status(tl_status st);
 
+/*
+ * The file a command-line name means, into path: a name with a '/' is that
+ * path; a bare name that is a file in the current directory is that file;
+ * else the shipped file of that name in data/KIND (datapath.h; first beside
+ * base when base is not NULL: a model's own targets and priors).  NULL name:
+ * the shipped default_name.  0, or an exit status after the message.
+ */
+int cli_find_file(const char *kind, const char *name, const char *default_name,
+		  const char *base, char *path, size_t size);
+
 /* Options every model-based subcommand takes. */
 typedef struct cli_model_opts {
 	const char *model;      /* -m FILE; NULL: the default model */

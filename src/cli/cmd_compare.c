@@ -228,10 +228,10 @@ run_sensitivity(const impact_args *a, inputs *in)
 	tl_error err;
 	comparison c;
 	int csv = a->csv_flag;
+	int rc = cli_find_file("ranges", a->ranges, TL_DEFAULT_RANGES, NULL, path, sizeof path);
 
-	if (tl_data_find("ranges", a->ranges ? a->ranges : TL_DEFAULT_RANGES, NULL, path,
-			 sizeof path, &err) != TL_OK)
-		return cli_fail(&err);
+	if (rc != 0)
+		return rc;
 	rg = malloc(sizeof *rg);
 	if (rg == NULL) {
 		cli_error("out of memory");

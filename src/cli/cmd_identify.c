@@ -56,16 +56,9 @@ static int
 find_targets(const tl_model *m, const char *name, char *path, size_t size)
 {
 	char dir[TL_PATH_MAX];
-	tl_error err;
 
-	if (strchr(name, '/') != NULL || tl_file_exists(name)) {
-		snprintf(path, size, "%s", name);
-		return 0;
-	}
 	snprintf(dir, sizeof dir, "%s", m->path);
-	if (tl_data_find("targets", name, dirname(dir), path, size, &err) != TL_OK)
-		return cli_fail(&err);
-	return 0;
+	return cli_find_file("targets", name, name, dirname(dir), path, size);
 }
 
 /* The free joints: --free, else the targets' `identifies`, else every unlocked joint above the base; minus --fix. */
@@ -290,14 +283,10 @@ run_geometry(const tl_model *m, const tl_targets *t, const char *priors_name,
 	tl_status st;
 	int rc;
 
-	if (strchr(priors_name, '/') != NULL || tl_file_exists(priors_name)) {
-		snprintf(path, sizeof path, "%s", priors_name);
-	} else {
-		snprintf(dir, sizeof dir, "%s", m->path);
-		if (tl_data_find("priors", priors_name, dirname(dir), path, sizeof path, &err) !=
-		    TL_OK)
-			return cli_fail(&err);
-	}
+	snprintf(dir, sizeof dir, "%s", m->path);
+	if ((rc = cli_find_file("priors", priors_name, priors_name, dirname(dir), path,
+				sizeof path)) != 0)
+		return rc;
 	if ((st = tl_geom_priors_read(path, m, &pr, &err)) != TL_OK)
 		return cli_fail(&err);
 	tl_geom_opts_default(&o);

@@ -41,15 +41,10 @@ cli_load_seat(const char *name, tl_seat *s)
 	char path[TL_PATH_MAX];
 	tl_error err;
 
-	if (name == NULL || strchr(name, '/') == NULL) {
-		const char *n = name ? name : TL_DEFAULT_SEAT;
-		if (name != NULL && tl_file_exists(name))
-			snprintf(path, sizeof path, "%s", name);
-		else if (tl_data_find("seats", n, NULL, path, sizeof path, &err) != TL_OK)
-			return cli_fail(&err);
-	} else {
-		snprintf(path, sizeof path, "%s", name);
-	}
+	int rc = cli_find_file("seats", name, TL_DEFAULT_SEAT, NULL, path, sizeof path);
+
+	if (rc != 0)
+		return rc;
 	if (tl_seat_read(path, s, &err) != TL_OK)
 		return cli_fail(&err);
 	return 0;

@@ -33,16 +33,11 @@ cli_load_pulse(const char *name, tl_pulse *p)
 	char path[TL_PATH_MAX];
 	tl_error err;
 
-	if (name == NULL || strchr(name, '/') == NULL) {
-		const char *n = name ? name : TL_DEFAULT_PULSE;
-		if (name != NULL && tl_file_exists(name)) {
-			snprintf(path, sizeof path, "%s", name);
-		} else if (tl_data_find("pulses", n, NULL, path, sizeof path, &err) != TL_OK) {
-			tl_pulse_init(p);
-			return cli_fail(&err);
-		}
-	} else {
-		snprintf(path, sizeof path, "%s", name);
+	int rc = cli_find_file("pulses", name, TL_DEFAULT_PULSE, NULL, path, sizeof path);
+
+	if (rc != 0) {
+		tl_pulse_init(p);
+		return rc;
 	}
 	if (tl_pulse_read(path, p, &err) != TL_OK)
 		return cli_fail(&err);

@@ -127,6 +127,24 @@ cli_fail(const tl_error *err)
 }
 
 int
+cli_find_file(const char *kind, const char *name, const char *default_name, const char *base,
+	      char *path, size_t size)
+{
+	tl_error err;
+
+	if (name != NULL && (strchr(name, '/') != NULL || tl_file_exists(name))) {
+		if ((size_t)snprintf(path, size, "%s", name) >= size) {
+			cli_error("%s: path too long", name);
+			return TL_EXIT_USAGE;
+		}
+		return 0;
+	}
+	if (tl_data_find(kind, name ? name : default_name, base, path, size, &err) != TL_OK)
+		return cli_fail(&err);
+	return 0;
+}
+
+int
 cli_fail_write(const tl_error *err)
 {
 	if (err->status != TL_ERR_IO)
@@ -316,19 +334,8 @@ cli_load_model(const char *cmd, const cli_model_opts *o, tl_model *m, tl_gravity
 	tl_status st;
 	int rc;
 
-	if (o->model == NULL || strchr(o->model, '/') == NULL) {
-		const char *name = o->model ? o->model : TL_DEFAULT_MODEL;
-		/* a bare name: an existing file in the current directory wins */
-		if (o->model != NULL && tl_file_exists(o->model)) {
-			snprintf(path, sizeof path, "%s", o->model);
-		} else {
-			st = tl_data_find("models", name, NULL, path, sizeof path, &err);
-			if (st != TL_OK)
-				return cli_fail(&err);
-		}
-	} else {
-		snprintf(path, sizeof path, "%s", o->model);
-	}
+	if ((rc = cli_find_file("models", o->model, TL_DEFAULT_MODEL, NULL, path, sizeof path)) != 0)
+		return rc;
 	st = tl_model_read(path, m, &err);
 	if (st != TL_OK)
 		return cli_fail(&err);

@@ -582,14 +582,9 @@ sweep_load_inputs(const sweep_args *a, sweep_inputs *in)
 		return rc;
 	/* range names are looked up in the ranges file: the one named, else the shipped one */
 	if (a->use_ranges || a->ranges || a->nvary > 0) {
-		const char *name = a->ranges ? a->ranges : TL_DEFAULT_RANGES;
-		if (a->ranges && strchr(a->ranges, '/'))
-			snprintf(in->ranges_path, sizeof in->ranges_path, "%s", a->ranges);
-		else if (a->ranges && tl_file_exists(a->ranges))
-			snprintf(in->ranges_path, sizeof in->ranges_path, "%s", a->ranges);
-		else if (tl_data_find("ranges", name, NULL, in->ranges_path,
-				      sizeof in->ranges_path, &err) != TL_OK)
-			return cli_fail(&err);
+		if ((rc = cli_find_file("ranges", a->ranges, TL_DEFAULT_RANGES, NULL,
+					in->ranges_path, sizeof in->ranges_path)) != 0)
+			return rc;
 		if (tl_ranges_read(in->ranges_path, &in->ranges, &err) != TL_OK)
 			return cli_fail(&err);
 		in->have_ranges = 1;
