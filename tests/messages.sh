@@ -80,6 +80,12 @@ run impact --seat "$TMPD/lowhr.ini"
 expect_status 65 "a head restraint below the head"
 expect_stderr_line "lowhr.ini:145: [head_restraint]: its top (height 0.3 m) is below the back of the head" \
 	"head-restraint geometry: FILE:LINE"
+# far back, the tilted face's top falls below the head too: the message names the backset's line
+sed 's/^backset = 0.063 /backset = 0.3 /' "$top_srcdir/data/seats/paper-seat.ini" >"$TMPD/farhr.ini"
+run impact --seat "$TMPD/farhr.ini"
+expect_status 65 "a head restraint far behind the head"
+expect_stderr_line "farhr.ini:145: [head_restraint]: its top (height 0.8 m) is below the back of the head with the pad at backset 0.3 m, line 146" \
+	"head-restraint geometry: the backset named"
 
 # --- an unknown pulse shape is bad data in the file, not a missing file ---
 printf '[pulse]\nname = x\nshape = bogus\ndelta_v = 16\npeak = 10\n' >"$TMPD/shape.ini"

@@ -208,13 +208,20 @@ place_pad(tl_impact *w, double hx, double hz, tl_error *err)
 
 	/* top: the point hx,hz + lam t with (point).e_b = height */
 	lam = (s->hr_height - (hx * ebx + hz * ebz)) / (tx * ebx + tz * ebz);
-	if (!(lam >= -o->occ_R))
+	/* the top depends on both keys (the face through a point `backset` behind
+	 * the head, tilted): the message names both, at the height's line */
+	if (!(lam >= -o->occ_R)) {
+		char at[48] = "";
+		if (s->hr_backset_line > 0)
+			snprintf(at, sizeof at, ", line %d", s->hr_backset_line);
 		return tl_error_at(err, TL_ERR_INVALID, s->path[0] ? s->path : NULL,
 				   s->hr_height_line,
 				   "[head_restraint]: its top (height %.3g m) is below the "
-				   "back of the head (raise it above %.3g m)",
-				   s->hr_height,
+				   "back of the head with the pad at backset %.3g m%s (raise it above "
+				   "%.3g m, or bring the pad forward)",
+				   s->hr_height, s->hr_backset, at,
 				   s->hr_height - lam * (tx * ebx + tz * ebz) - o->occ_R);
+	}
 	w->hax = hx + lam * tx - w->prx;
 	w->haz = hz + lam * tz - w->prz;
 	w->hbx = w->hax - s->hr_pad * tx;

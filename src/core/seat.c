@@ -308,6 +308,8 @@ tl_seat_from_ini(const tl_ini *doc, tl_seat *s, tl_error *err)
 		seen[k] = sec->line;
 		if (fixed[k].table == tl_head_restraint_params && tl_ini_find(sec, "height"))
 			s->hr_height_line = tl_ini_find(sec, "height")->line;
+		if (fixed[k].table == tl_head_restraint_params && tl_ini_find(sec, "backset"))
+			s->hr_backset_line = tl_ini_find(sec, "backset")->line;
 		if (fixed[k].table == tl_head_restraint_params && tl_ini_find(sec, "backset_posture"))
 			s->hr_posture_line = tl_ini_find(sec, "backset_posture")->line;
 		if (fixed[k].table == tl_backrest_params && tl_ini_find(sec, "frame_model"))

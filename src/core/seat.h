@@ -162,6 +162,7 @@ typedef struct tl_seat {
 	double hr_angle;            /* pad face angle from vertical, rad */
 	tl_foam hr_foam;            /* width unused (sphere law) */
 	int hr_height_line;         /* line of its height key in the file (0: not from a file) */
+	int hr_backset_line;        /* line of its backset key (0: not from a file) */
 	/* contact */
 	double mu;                  /* Coulomb friction coefficient, occupant-cover */
 	double z0;                  /* friction presliding displacement, m (6) */
