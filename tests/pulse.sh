@@ -125,6 +125,19 @@ expect 66 "INI naming a missing CSV" -- "$TORSOLAB" pulse -p "$tmp/nocsv.ini"
 expect 2 "bad rate" -- "$TORSOLAB" pulse --rate 0
 expect 2 "unknown option" -- "$TORSOLAB" pulse --frobnicate
 expect 2 "extra argument" -- "$TORSOLAB" pulse extra
+# quoted fields, as a spreadsheet exports them: the same pulse as unquoted
+sed 's/^time_s,accel_g$/"time_s","accel_g"/; s/^\(0\.0[0-9]*\),\(.*\)$/"\1","\2"/' \
+	"$top_srcdir/data/pulses/example-table.csv" >"$tmp/quoted.csv"
+expect 0 "a pulse with quoted fields" -- "$TORSOLAB" pulse -p "$tmp/quoted.csv" --csv
+cp "$tmp/out" "$tmp/quoted.out"
+expect 0 "the same pulse unquoted" -- "$TORSOLAB" pulse -p "$top_srcdir/data/pulses/example-table.csv" --csv
+checks=$((checks + 1))
+cmp -s "$tmp/out" "$tmp/quoted.out" || fail "quoted fields give another pulse"
+checks=$((checks + 1))
+grep -q '^"0.010","1.154"$' "$tmp/quoted.csv" || fail "the quoted test file has no quoted sample"
+printf 'time_s,accel_g\n"0,0\n' >"$tmp/openquote.csv"
+expect 65 "an unclosed quote" -- "$TORSOLAB" pulse -p "$tmp/openquote.csv"
+has "$tmp/err" "openquote.csv:2: a quoted field is not closed" "the unclosed quote's message"
 expect 2 "missing value" -- "$TORSOLAB" pulse -p
 expect 2 "list with other options" -- "$TORSOLAB" pulse --list --csv
 

@@ -15,10 +15,10 @@
  *     the flag a '"' is an ordinary character;
  *   - errors: TL_CSV_EQUOTE for a quote not closed (or text after a closing
  *     quote), TL_CSV_ETOOMANY for more than max fields.
- * The flags differ per reader only where the files differ: a pulse file has
- * never had quoted fields (a quote stays a character, so the pulse
- * messages quote it back); a study's fields are kept verbatim (no trimming:
- * blanks in a quoted text value are data, and the writer adds none).
+ * The flags differ per reader only where the files differ: a pulse file's
+ * fields are trimmed and may be quoted (a spreadsheet's export); a study's
+ * fields are kept verbatim (no trimming: blanks in a quoted text value are
+ * data, and the writer adds none).
  */
 #ifndef TL_CSV_H
 #define TL_CSV_H

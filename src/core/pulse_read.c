@@ -165,10 +165,17 @@ tl_pulse_parse_csv(const char *buf, size_t len, const char *filename, tl_pulse *
 		s = tl_str_trim(line);
 		if (*s == '\0' || *s == '#')
 			continue;
-		/* a pulse file has no quoted fields: a '"' stays a character */
-		nf = tl_csv_split(s, NULL, 0, TL_CSV_TRIM);
+		/* quoted fields ("time_s","accel_g", as spreadsheets and data
+		 * recorders export them) are read unquoted */
+		nf = tl_csv_split(s, NULL, 0, TL_CSV_TRIM | TL_CSV_QUOTES);
+		if (nf < 0) {
+			st = tl_error_at(err, TL_ERR_INVALID, filename, lineno,
+					 "a quoted field is not closed, or text follows its "
+					 "closing quote");
+			goto out;
+		}
 		if (nf == 2)
-			tl_csv_split(s, f, 2, TL_CSV_TRIM);
+			tl_csv_split(s, f, 2, TL_CSV_TRIM | TL_CSV_QUOTES);
 		else
 			f[0] = s, f[1] = NULL;
 		f0 = f[0];
