@@ -135,6 +135,12 @@ checks=$((checks + 1))
 cmp -s "$tmp/out" "$tmp/quoted.out" || fail "quoted fields give another pulse"
 checks=$((checks + 1))
 grep -q '^"0.010","1.154"$' "$tmp/quoted.csv" || fail "the quoted test file has no quoted sample"
+# a table's duration is its record's; the report says where the pulse is
+# (the medium haversine, 10 g over 90.64 ms: above 0.1 g from T asin(0.1)/pi
+# = 2.89 ms to 87.75 ms, the 2 ms samples' linear interpolation a little wider)
+expect 0 "a table pulse's report" -- "$TORSOLAB" pulse -p example-table
+has "$tmp/out" "duration:   100.00 ms (the record's; the acceleration is above 1 % of its peak from 2.73 to 87.81 ms)" "the table's span"
+has "$tmp/out" "(delta-V / the record's duration)" "the table's mean says over what"
 printf 'time_s,accel_g\n"0,0\n' >"$tmp/openquote.csv"
 expect 65 "an unclosed quote" -- "$TORSOLAB" pulse -p "$tmp/openquote.csv"
 has "$tmp/err" "openquote.csv:2: a quoted field is not closed" "the unclosed quote's message"

@@ -20,6 +20,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+
+/* a table's pulse spans where |a| exceeds this share of its peak (the report's span) */
+#define PULSE_SPAN_SHARE 0.01
 /* Sampling rate of the characteristics (rise slope), Hz: 100 samples per ms. */
 #define PULSE_ANALYSIS_RATE 100000.0
 /* Default --rate of the printed samples, Hz. */
@@ -120,6 +123,7 @@ print_characteristics(const tl_pulse *p)
 	tl_rise r;
 	tl_error err;
 	int have_rise = 0;
+	char span[160] = "";
 
 	char t1[TL_PATH_MAX];   /* the user's text, cli_term_text */
 	printf("Pulse: %s\n", cli_term_text(t1, sizeof t1, p->name, 0));
@@ -145,11 +149,27 @@ print_characteristics(const tl_pulse *p)
 		return cli_fail(&err);
 	}
 	have_rise = tl_crit_rise(a, n, dt, &r, &err) == TL_OK;
+	/* a record's length is not its pulse's: say where the acceleration is */
+	if (p->type == &tl_pulse_table && e.max > 0) {
+		size_t i0 = 0, i1 = 0;
+		int seen = 0;
+		for (size_t i = 0; i < n; i++)
+			if (fabs(a[i]) > PULSE_SPAN_SHARE * e.max) {
+				if (!seen)
+					i0 = i;
+				i1 = i;
+				seen = 1;
+			}
+		snprintf(span, sizeof span, " (the record's; the acceleration is above %g %% of "
+			 "its peak from %.2f to %.2f ms)", 100 * PULSE_SPAN_SHARE, i0 * dt * 1e3,
+			 i1 * dt * 1e3);
+	}
 	free(a);
 	printf("  peak:       %.3f g (%.2f m/s^2) at %.2f ms\n", p->peak / TL_G0, p->peak,
 	       e.t_max * 1e3);
-	printf("  duration:   %.2f ms\n", T * 1e3);
-	printf("  mean:       %.3f g (delta-V / duration)\n", p->delta_v / T / TL_G0);
+	printf("  duration:   %.2f ms%s\n", T * 1e3, span);
+	printf("  mean:       %.3f g (delta-V / %s)\n", p->delta_v / T / TL_G0,
+	       span[0] ? "the record's duration" : "duration");
 	if (have_rise)
 		printf("  rise slope: %.4f g/ms (%s: 10 %% at %.2f ms, 90 %% at %.2f ms)\n",
 		       r.slope / TL_G0 * 1e-3, TL_RISE_DEFINITION, r.t10 * 1e3, r.t90 * 1e3);
