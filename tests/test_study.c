@@ -71,6 +71,14 @@ test_designs(void)
 	      "grid order and ends");
 	CHECK_REL("grid middle level", tl_study_point(&s, 2)[0], 0.05, 1e-15);
 	tl_study_done(&s);
+	/* levels rounded to 15 digits: 0.72 + 3 x 0.022 is 0.786, not 0.7859999999999999 */
+	tl_study_init(&s, TL_DESIGN_GRID);
+	tl_study_add(&s, &c, 0.72, 0.83, 6, &err);
+	CHECK(tl_study_build(&s, &err) == TL_OK && tl_study_point(&s, 3)[0] == 0.786 &&
+		      tl_study_point(&s, 1)[0] == 0.742,
+	      "grid levels %.17g %.17g not the decimals 0.742, 0.786", tl_study_point(&s, 1)[0],
+	      tl_study_point(&s, 3)[0]);
+	tl_study_done(&s);
 
 	/* lhs: one point in each of the n strata of every value; the seed decides */
 	tl_study_init(&s, TL_DESIGN_LHS);

@@ -99,10 +99,11 @@ tl_study_init(tl_study *s, tl_design d)
 }
 
 /*
- * x to 15 significant digits: a log grid's levels come from exp and log, a
- * few units in the last place from the round numbers of a geometric
- * progression (3.3e3 x 10 as 32999.99999999998); this puts them back where
- * a reader expects them, within the 1e-15 that no figure can resolve.
+ * x to 15 significant digits: a grid's levels come a few units in the last
+ * place from the round numbers of their progression (0.72 + 3 x 0.022 as
+ * 0.7859999999999999; a log grid's 3.3e3 x 10 from exp and log as
+ * 32999.99999999998); this puts them back where a reader (and a seat file
+ * with the same value) expects them, within the 1e-15 no figure resolves.
  */
 static double
 round_sig15(double x)
@@ -269,8 +270,9 @@ tl_study_build(tl_study *s, tl_error *err)
 						? round_sig15(tl_scale_at(TL_SCALE_LOG, v->range.low,
 									  v->range.high,
 									  (double)l / (v->levels - 1)))
-						: v->range.low + l * (v->range.high - v->range.low) /
-								 (v->levels - 1);
+						: round_sig15(v->range.low +
+							      l * (v->range.high - v->range.low) /
+								      (v->levels - 1));
 			}
 		}
 		s->nruns = nruns;

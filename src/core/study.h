@@ -14,7 +14,8 @@
  *
  * Designs (run r = 0 .. nruns-1; x[r][i] the value of variable i):
  *   grid      full factorial of each variable's `levels` values
- *             low + l (high - low) / (levels - 1), l = 0 .. levels-1; the
+ *             low + l (high - low) / (levels - 1), l = 0 .. levels-1, rounded
+ *             to 15 significant digits (0.786, not 0.7859999999999999); the
  *             first variable varies slowest (row-major order).
  *   lhs       Latin hypercube of n points (McKay, Beckman & Conover 1979):
  *             each variable's range cut in n equal strata, one point in each,
