@@ -151,6 +151,14 @@ expect_stdout "flexible.nic_max,backset," "NIC against the backset"
 run sweep --analyse j1.csv
 expect_status 0 "analyse an lhs file"
 expect_stdout "metric,value,SRC,R2,runs,note" "SRC columns"
+# failed runs are left out, and --analyse says where they lie (a soft T1 neck
+# stalls the settling: both failures at the low end of its range)
+run sweep --vary T1.stiffness=9.11:200:3 --vary backset=0.03:0.05:2 -o fail.csv
+expect_status 0 "a study with failing runs"
+run sweep --analyse fail.csv
+expect_status 0 "analyse a study with failing runs"
+expect_stdout "# failed runs: 2 of 6, left out; their median place in each range (0 low, 1 high): T1.stiffness 0.00 backset 0.50" \
+	"where the failed runs lie"
 run sweep --analyse "$SEAT"
 expect_status 65 "analyse a seat file"
 expect_stderr_line "paper-seat.ini:" "names the file and line"

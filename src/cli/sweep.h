@@ -142,6 +142,9 @@ typedef struct sweep_study_in {
 	char **fld;                /* the fields of the row last split */
 	int nc, k;                 /* columns, varied values */
 	unsigned char log_value[TL_STUDY_MAX_VARS];  /* value i sampled log-uniform */
+	double lo[TL_STUDY_MAX_VARS], hi[TL_STUDY_MAX_VARS];  /* its range, from the
+	                                     "# value NAME: ... from LOW to HIGH" line */
+	unsigned char have_range[TL_STUDY_MAX_VARS];
 	char *cbuf, *rbuf;
 } sweep_study_in;
 /* Open path: 0, or an exit status after its message (nothing to close then). */

@@ -171,6 +171,14 @@ done:
 	return rc;
 }
 
+static int
+cmp_double(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+
+	return (x > y) - (x < y);
+}
+
 /* ---- reading a finished study ------------------------------------------------------ */
 
 int
@@ -206,6 +214,10 @@ sweep_study_open(const char *path, sweep_study_in *s)
 		snprintf(want, sizeof want, "# value %s: ", s->names[1 + i]);
 		h = tl_study_file_header(&s->f, want);
 		s->log_value[i] = h && tl_study_value_is_log(h);
+		/* the last " from " (a section's label may hold the word) */
+		for (const char *fr = h ? strstr(h, " from ") : NULL; fr; fr = strstr(fr + 1, " from "))
+			s->have_range[i] = sscanf(fr, " from %lf to %lf", &s->lo[i], &s->hi[i]) == 2 &&
+					   s->lo[i] < s->hi[i];
 	}
 	return 0;
 }
@@ -372,6 +384,50 @@ print_src(const tl_design_info *di, char **names, const double *val, const signe
 	return 0;
 }
 
+/*
+ * Where the failed runs lie: the analyses leave them out, so when they
+ * gather in one corner of a range (settlings that stall at a soft neck) the
+ * indices speak for the rest of the box only.  One comment line: the count,
+ * and each value's median position of the failed runs in its range (0 its
+ * low end, 1 its high; in log10 for a log value; 0.5 when they are spread).
+ * 0, or TL_EXIT_SOFTWARE out of memory.
+ */
+static int
+print_failures(const sweep_study_in *in, const double *val, const signed char *ok)
+{
+	long nfail = 0, nrun = 0;
+	double *u;
+
+	for (long r = 0; r < in->di.nruns; r++) {
+		nfail += ok[r] == -1;
+		nrun += ok[r] != 0;
+	}
+	if (nfail == 0)
+		return 0;
+	u = malloc((size_t)nfail * sizeof *u);
+	if (u == NULL)
+		return TL_EXIT_SOFTWARE;
+	printf("# failed runs: %ld of %ld, left out; their median place in each range (0 low, "
+	       "1 high):", nfail, nrun);
+	for (int i = 0; i < in->k && i < TL_STUDY_MAX_VARS; i++) {
+		long m = 0;
+		if (!in->have_range[i])
+			continue;
+		for (long r = 0; r < in->di.nruns; r++)
+			if (ok[r] == -1) {
+				double x = val[(size_t)r * in->nc + 1 + i];
+				u[m++] = tl_scale_unit(in->log_value[i] ? TL_SCALE_LOG : TL_SCALE_LINEAR,
+						       in->lo[i], in->hi[i], x);
+			}
+		qsort(u, (size_t)m, sizeof *u, cmp_double);
+		printf(" %s %.2f", in->names[1 + i],
+		       m % 2 ? u[m / 2] : 0.5 * (u[m / 2 - 1] + u[m / 2]));
+	}
+	printf("\n");
+	free(u);
+	return 0;
+}
+
 int
 sweep_analyse(const sweep_args *a)
 {
@@ -419,6 +475,8 @@ sweep_analyse(const sweep_args *a)
 		}
 	}
 	printf("# torsolab sweep --analyse %s: %s\n", a->analyse, in.design_line + 2);
+	if ((rc = print_failures(&in, val, ok)) != 0)
+		goto done;
 	if (in.di.design == TL_DESIGN_SALTELLI)
 		rc = print_sobol(a, &in.di, in.names, val, ok, nc, k);
 	else
@@ -486,20 +544,9 @@ sweep_accept(const sweep_args *a)
 	}
 	/* each value's prior range, from the "# value NAME: ... from LOW to HIGH" lines */
 	for (int i = 0; i < k; i++) {
-		char want[TL_NAME_MAX + 16];
-		int found = 0;
-		snprintf(want, sizeof want, "# value %s: ", names[1 + i]);
-		for (int h = 0; h < in.f.nheader && !found; h++) {
-			const char *t = in.f.header[h], *fr;
-			if (strncmp(t, want, strlen(want)) != 0)
-				continue;
-			fr = strstr(t, " from ");
-			while (fr && strstr(fr + 1, " from "))
-				fr = strstr(fr + 1, " from ");
-			found = fr && sscanf(fr, " from %lf to %lf", &lo[i], &hi[i]) == 2 &&
-				lo[i] < hi[i];
-		}
-		if (!found) {
+		lo[i] = in.lo[i];
+		hi[i] = in.hi[i];
+		if (!in.have_range[i]) {
 			cli_error("%s: no '# value %s: ... from LOW to HIGH' line", a->accept,
 				  names[1 + i]);
 			rc = TL_EXIT_DATAERR;
