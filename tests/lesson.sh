@@ -96,7 +96,8 @@ run lesson 1
 expect_stdout "f = 1.3622 Hz from the formula; the eigensolver: f(1) = 1.3622 Hz" \
 	"lesson 1 shows formula and eigensolver side by side"
 expect_stdout "Task 1: Tune the neck to the in-vivo mode" "task title"
-expect_stdout "no: f(1) is 1.362, wanted 1.3 (1.29 to 1.31)" "task state at the start"
+expect_stdout "no: f(1) is 1.362, wanted: hidden until you predict" \
+	"task state at the start, the goal held back until the prediction"
 expect_stdout "You may change: T1.stiffness" "the change rule is shown"
 checks=$((checks + 1))
 grep -q '[{}]' "$TMPD/out" && fail "unfilled fill-in: $(grep '[{}]' "$TMPD/out" | head -3)"

@@ -746,6 +746,60 @@ test_seat(void)
 }
 
 /*
+ * A task's goal lines keep the wanted side back while its @predict waits
+ * for an answer (the value and its direction would give the answer away),
+ * and show it once the student has predicted, or once the task is met;
+ * lesson --check's own lines (lesson_check.c) keep every value.
+ */
+static void
+test_withheld_goals(void)
+{
+	static const char text[] = HEAD
+		"@task Soften\n"
+		"Lower the frequency.\n"
+		"@predict \"Softer spring: faster or slower?\" faster|slower: slower if f(1) < start(f(1))\n"
+		"@goal f(1) < 1.2\n"
+		"@change T1.stiffness\n"
+		"@solution\n"
+		"@solve T1.stiffness so that f(1) = 1.1\n";
+	tl_error err;
+	tl_lesson *l = parse(text, &err);
+	tl_lesson_run *run;
+	tl_task_result res;
+	tl_model m, m0;
+
+	CHECK(l != NULL, "prediction lesson: %s", l ? "" : err.text);
+	if (l == NULL)
+		return;
+	tl_lesson_run_alloc(l, &run, &err);
+	tl_lesson_start_model(l, &m);
+	tl_lesson_begin_task(run, 0, &m, TL_GRAVITY_MODEL, &err);
+	tl_lesson_update(run, &m, TL_GRAVITY_MODEL);
+	m0 = m;
+	tl_lesson_check(run, &res);
+	CHECK(strcmp(res.feedback, "no: f(1) is 1.362, wanted: hidden until you predict") == 0,
+	      "before the prediction: '%s'", res.feedback);
+	CHECK(strstr(res.feedback, "1.2") == NULL && strchr(res.feedback, '<') == NULL,
+	      "neither the value nor the direction shown: '%s'", res.feedback);
+	/* the solution met without a prediction: the line is whole */
+	tl_lesson_apply_solution(run, 0, &m, TL_GRAVITY_MODEL, &err);
+	tl_lesson_update(run, &m, TL_GRAVITY_MODEL);
+	tl_lesson_check(run, &res);
+	CHECK(res.state == TL_TASK_MET && strstr(res.feedback, "wanted < 1.2") != NULL,
+	      "met: '%s'", res.feedback);
+	/* back at the start, predicted: the goal is shown while the task is open */
+	m = m0;
+	tl_lesson_update(run, &m, TL_GRAVITY_MODEL);
+	CHECK(tl_lesson_predict(run, "slower", &err) == TL_OK, "predict: %s", err.text);
+	tl_lesson_check(run, &res);
+	CHECK(res.state == TL_TASK_OPEN &&
+	      strcmp(res.feedback, "no: f(1) is 1.362, wanted < 1.2") == 0,
+	      "after the prediction: '%s'", res.feedback);
+	tl_lesson_run_free(run);
+	tl_lesson_free(l);
+}
+
+/*
  * @budget: edits count from the task's start; the goals reached past the
  * budget do not count; back at the start the count starts again; a
  * solution longer than the budget is a --check problem.
@@ -862,6 +916,7 @@ main(void)
 	}
 	snprintf(lessons_dir, sizeof lessons_dir, "%s/lessons", top);
 	test_budget();
+	test_withheld_goals();
 	test_expressions();
 	test_fill_ins();
 	test_wrap();

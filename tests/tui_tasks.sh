@@ -11,6 +11,13 @@ start_pane 100 32
 
 start_app lesson 8
 expect_screen "Task 1 of 2" "lesson 8 opens in task 1"
+# the goal's wanted value waits for the task's prediction (it would answer it)
+expect_screen "no: ndof is 5, wanted: hidden" "task 1's goal held back before the prediction"
+expect_no_screen "wanted 4" "no wanted value before the prediction"
+keys p
+type_text "lowest"
+keys Enter
+expect_screen "prediction recorded" "the prediction is recorded"
 expect_screen "wanted 4" "task 1 wants one joint locked (ndof 5 -> 4)"
 keys A
 expect_screen "task 1 met" "A solves task 1"
@@ -21,6 +28,9 @@ expect_screen "task 2 met" "A solves task 2 (every joint below T1 locked)"
 keys [
 expect_screen "Task 1 of 2" "[ goes back to task 1"
 expect_screen "from the values it began with" "going back says the task's own values are back"
+keys p
+type_text "lowest"
+keys Enter
 expect_screen "wanted 4" "task 1 again wants ndof 4, as when it began"
 expect_no_screen "wanted 0" "task 1 is not begun from task 2's answer (ndof 0)"
 keys A

@@ -177,7 +177,7 @@ tl_lesson_verify(const tl_lesson *l, tl_lesson_report *rep, tl_error *err)
 		}
 		verify_text(run, t, rep, 0);
 		verify_claims(run, t, &tk->body_claims, 1, "as the task begins", rep);
-		lesson_check_task(run, t, &res);
+		lesson_check_task(run, t, &res, 0);
 		if (res.state == TL_TASK_MET)
 			problem(rep, t, "%s: the goal already holds before the solution (%s)", head,
 				res.feedback);
@@ -190,7 +190,7 @@ tl_lesson_verify(const tl_lesson *l, tl_lesson_report *rep, tl_error *err)
 			break;
 		}
 		tl_lesson_update(run, &m, TL_GRAVITY_MODEL);
-		lesson_check_task(run, t, &res);
+		lesson_check_task(run, t, &res, 0);
 		if (res.state != TL_TASK_MET) {
 			char fb[TL_ERROR_MAX];
 			snprintf(fb, sizeof fb, "%s", res.feedback);
@@ -215,7 +215,7 @@ tl_lesson_verify(const tl_lesson *l, tl_lesson_report *rep, tl_error *err)
 				tl_expr_param_set(&m2, seg, p,
 						  tl_expr_param_value(&m, seg, p) * (1 + TL_VERIFY_NUDGE));
 				tl_lesson_update(run, &m2, TL_GRAVITY_MODEL);
-				lesson_check_task(run, t, &res);
+				lesson_check_task(run, t, &res, 0);
 				tl_expr_param_name(&m, seg, p, pname, sizeof pname);
 				if (res.state != TL_TASK_BROKEN)
 					problem(rep, t,

@@ -237,8 +237,13 @@ tl_status lesson_apply_edits(tl_lesson_run *run, const edits *es, tl_model *m, t
 			     tl_error *err);
 /* Does task t allow model parameter (seg, p) to change (seg -1: gravity)? */
 int lesson_task_allows(const ltask *t, const tl_model *m, int seg, const tl_param *p);
-/* The live check of task ti on the run's current state. */
-void lesson_check_task(tl_lesson_run *run, int ti, tl_task_result *res);
+/*
+ * The live check of task ti on the run's current state.  student: the
+ * check a student sees (tl_lesson_check), whose goal lines hold back the
+ * wanted values while the task's @predict is unanswered and the task not
+ * met; 0: every value (lesson --check's diagnostics).
+ */
+void lesson_check_task(tl_lesson_run *run, int ti, tl_task_result *res, int student);
 /*
  * Evaluate condition cd in context c: 1 holds, 0 does not, -1 cannot be
  * evaluated.  line gets "SRC is A, wanted OP B" (or the reason it failed),

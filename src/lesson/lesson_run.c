@@ -554,14 +554,31 @@ judge_prediction(tl_lesson_run *run, int ti, tl_expr_ctx *c, tl_task_result *res
 	}
 }
 
+/*
+ * A goal's line with its wanted side withheld: "f(1) is 1.362, wanted: hidden
+ * until you predict".  The value wanted, and the comparison's direction,
+ * would answer a faster/slower question before the student commits
+ * (torsolab-lessons(7), @predict).
+ */
+static void
+withhold_goal(char *line, size_t size)
+{
+	char *w = strstr(line, ", wanted ");
+
+	if (w != NULL)
+		snprintf(w, size - (size_t)(w - line), ", wanted: hidden until you predict");
+}
+
 void
-lesson_check_task(tl_lesson_run *run, int ti, tl_task_result *res)
+lesson_check_task(tl_lesson_run *run, int ti, tl_task_result *res, int student)
 {
 	const tl_lesson *l = run->l;
 	const ltask *t = &l->task[ti];
 	tl_expr_ctx c = lesson_expr_ctx(run, run->cur, 1);
 	tl_strbuf fb = { 0 };
 	int undefined = 0;
+	char lines[TL_MAX_CONDS][TL_ERROR_MAX + TL_SRC_MAX + 16];
+	int held[TL_MAX_CONDS];
 
 	memset(res, 0, sizeof *res);
 	res->hint = -1;
@@ -575,15 +592,11 @@ lesson_check_task(tl_lesson_run *run, int ti, tl_task_result *res)
 		tl_strbuf_addstr(&fb, line);
 	}
 	for (int k = 0; k < t->nconds; k++) {
-		char line[TL_ERROR_MAX + TL_SRC_MAX + 16];
-		int holds = lesson_eval_cond(&c, &t->conds[k], line, sizeof line);
-		tl_strbuf_addstr(&fb, holds < 0 ? "?? " : holds ? "ok: " : "no: ");
-		tl_strbuf_addstr(&fb, line);
-		tl_strbuf_addstr(&fb, "\n");
-		if (holds < 0)
+		held[k] = lesson_eval_cond(&c, &t->conds[k], lines[k], sizeof lines[k]);
+		if (held[k] < 0)
 			undefined = 1;
 		else
-			res->nheld += holds;
+			res->nheld += held[k];
 	}
 	if (res->changed[0])
 		res->state = TL_TASK_BROKEN;
@@ -591,6 +604,20 @@ lesson_check_task(tl_lesson_run *run, int ti, tl_task_result *res)
 		res->state = TL_TASK_UNDEFINED;
 	else
 		res->state = res->nheld == res->nconds ? TL_TASK_MET : TL_TASK_OPEN;
+	/*
+	 * A student's check (not the self-check's) keeps the goals' wanted
+	 * values back while the task's question waits for an answer; once the
+	 * task is met the lines are whole again.
+	 */
+	int hide = student && t->pred.kind != P_NONE && !run->predicted[ti] &&
+		   res->state != TL_TASK_MET;
+	for (int k = 0; k < t->nconds; k++) {
+		if (hide && held[k] >= 0)
+			withhold_goal(lines[k], sizeof lines[k]);
+		tl_strbuf_addstr(&fb, held[k] < 0 ? "?? " : held[k] ? "ok: " : "no: ");
+		tl_strbuf_addstr(&fb, lines[k]);
+		tl_strbuf_addstr(&fb, "\n");
+	}
 	res->edits = run->edits[ti];
 	res->budget = t->budget;
 	if (t->budget > 0) {
@@ -630,7 +657,7 @@ tl_lesson_check(tl_lesson_run *run, tl_task_result *res)
 		snprintf(res->feedback, sizeof res->feedback, "no task begun");
 		return;
 	}
-	lesson_check_task(run, run->task, res);
+	lesson_check_task(run, run->task, res, 1);
 }
 
 void
