@@ -3,7 +3,8 @@
 # a task ([) puts back the values that task began with, not a later task's
 # answer (lesson 8: after task 2 locks every joint below T1, task 1 asked to
 # lock one more joint, "ndof 0" wanted, and its reference solution left it
-# open).  Driven in tmux as tui.sh is.
+# open).  And the title bar shows the gravity-stiffness switch inside a
+# lesson, at 80, 100 and 160 columns.  Driven in tmux as tui.sh is.
 . "${top_srcdir:-.}/tests/lib.sh"
 . "${top_srcdir:-.}/tests/tmux.sh"
 
@@ -43,5 +44,31 @@ keys X
 expect_screen "Leave the lesson and lose the edits" "leaving asks"
 keys y q
 expect_screen "rc=0" "quit"
+
+# the title bar shows the gravity-stiffness switch inside a lesson as it
+# does outside (lesson 10's texts send the student there to read it)
+title_shows() {
+	checks=$((checks + 1))
+	n=0
+	until screen | head -n 1 | grep -qF -- "$1" || [ $n -ge 100 ]; do
+		sleep 0.05
+		n=$((n + 1))
+	done
+	screen | head -n 1 | grep -qF -- "$1" ||
+		fail "$2: the title bar is not showing '$1': $(screen | head -n 1)"
+}
+# (lesson 10 on the shipped model, which takes the paper's linearisation)
+cp "$top_srcdir/data/models/seated-torso.ini" "$DATA/models/seated-torso.ini"
+for size in "80 24" "100 32" "160 50"; do
+	start_pane $size
+	start_app lesson 10
+	title_shows "Kg off │ task 1/3: open" "lesson 10 at $size: the paper's linearisation"
+	keys g
+	title_shows "Kg on │ task 1/3: met" "lesson 10 at $size: g puts Kg in, the task is met"
+	keys u
+	title_shows "Kg off │ task 1/3: open" "lesson 10 at $size: undone"
+	keys q
+	expect_screen "rc=0" "quit lesson 10 at $size"
+done
 
 finish

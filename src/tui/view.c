@@ -179,7 +179,8 @@ tui_view_title(tui_app *app)
 		/* a lesson: its name, its task and the task's state on the right */
 		const tui_course *c = &app->course;
 		const char *state = c->dirty ? "..." : tui_course_state_name(c->res.state);
-		int w;
+		char kg[32];
+		int w, wk;
 		x += tui_putf(r, 0, x, t, "%s lesson %s", sep, c->name);
 		if (tui_app_modified(app))
 			x += tui_put(r, 0, x, t | A_BOLD, " [modified]");
@@ -187,12 +188,20 @@ tui_view_title(tui_app *app)
 		snprintf(right, sizeof right, " task %d/%d: %s ", c->task + 1, tl_lesson_ntasks(c->l),
 			 state);
 		w = tui_cells(right);
-		tui_put_cut(r, 0, x, t, tl_lesson_title(c->l), r->w - x - (w < r->w ? w : 0),
+		/*
+		 * the linearisation in force, as outside a lesson (short form):
+		 * tasks switch it and texts send the student here to read it
+		 */
+		snprintf(kg, sizeof kg, " Kg %s %s", tui_gravity_stiffness_on(m) ? "on" : "off", sep);
+		wk = w + tui_cells(kg) < r->w - x ? tui_cells(kg) : 0;
+		tui_put_cut(r, 0, x, t, tl_lesson_title(c->l), r->w - x - wk - (w < r->w ? w : 0),
 			    tui_sym(app, TUI_SYM_MORE));
 		if (w < r->w) {
 			attr_t sa = c->dirty ? t : tui_attr(tui_course_state_role(c->res.state)) |
 							   A_REVERSE | A_BOLD;
-			tui_clear(&(tui_rect){ r->y, r->x + r->w - w, 1, w }, t);
+			tui_clear(&(tui_rect){ r->y, r->x + r->w - w - wk, 1, w + wk }, t);
+			if (wk > 0)
+				tui_put(r, 0, r->w - w - wk, t, kg);
 			tui_put(r, 0, r->w - w, sa, right);
 		}
 		return;
