@@ -3,7 +3,8 @@
 # a task ([) puts back the values that task began with, not a later task's
 # answer (lesson 8: after task 2 locks every joint below T1, task 1 asked to
 # lock one more joint, "ndof 0" wanted, and its reference solution left it
-# open).  And the title bar shows the gravity-stiffness switch inside a
+# open).  Gravity's value typed with E in lesson 1 (undo, save, recovery).
+# And the title bar shows the gravity-stiffness switch inside a
 # lesson, at 80, 100 and 160 columns.  Driven in tmux as tui.sh is.
 . "${top_srcdir:-.}/tests/lib.sh"
 . "${top_srcdir:-.}/tests/tmux.sh"
@@ -44,6 +45,51 @@ keys X
 expect_screen "Leave the lesson and lose the edits" "leaving asks"
 keys y q
 expect_screen "rc=0" "quit"
+
+# gravity's value typed (E): lesson 1's task 3 ("change only gravity") met
+# by typing 0; the edit undone and redone, saved with the model, kept in the
+# recovery file on SIGTERM; a value out of the key's bounds refused
+start_app lesson 1
+expect_screen "Task 1 of 3" "lesson 1 opens"
+keys ']' ']'
+expect_screen "task 3/3: open" "task 3: switch gravity off"
+keys p
+type_text "faster"
+keys Enter
+expect_screen "prediction recorded" "task 3's prediction"
+keys E
+expect_screen "gravity [m/s^2]: 9.80665" "E asks for gravity, showing its value"
+keys C-u
+type_text "200"
+keys Enter
+expect_screen "gravity must be" "a gravity out of its bounds is refused"
+keys C-u
+type_text "0"
+keys Enter
+expect_screen "gravity 9.807 -> 0 m/s^2 (off)" "E 0 switches gravity off"
+expect_screen "task 3/3: met" "typing gravity 0 meets task 3"
+keys u
+expect_screen "undone: gravity 9.807 -> 0 m/s^2" "u undoes it"
+expect_screen "task 3/3: open" "task 3 open again"
+keys U
+expect_screen "task 3/3: met" "redo: met again"
+keys s
+expect_screen "Save to:" "saving asks for a path"
+keys C-u
+type_text "$TMPD/gravity0.ini"
+keys Enter
+expect_screen "saved $TMPD/gravity0.ini" "saved"
+checks=$((checks + 1))
+grep -Eq '^gravity = 0([[:space:]]|$)' "$TMPD/gravity0.ini" || fail "the saved model lacks gravity = 0: $(grep gravity "$TMPD/gravity0.ini")"
+keys E C-u
+type_text "0.5"
+keys Enter
+expect_screen "gravity 0 -> 0.5 m/s^2" "E 0.5"
+kill -TERM "$(app_pid)"
+expect_screen "rc=143" "SIGTERM ends it"
+checks=$((checks + 1))
+grep -Eq '^gravity = 0.5([[:space:]]|$)' "$RECOVERY" || fail "the recovery file lacks gravity = 0.5: $(grep gravity "$RECOVERY")"
+rm -f "$RECOVERY"
 
 # the title bar shows the gravity-stiffness switch inside a lesson as it
 # does outside (lesson 10's texts send the student there to read it)

@@ -180,6 +180,18 @@ tui_act_gravity(tui_app *app, int key)
 }
 
 unsigned
+tui_act_gravity_value(tui_app *app, int key)
+{
+	char now[32];
+
+	(void)key;
+	/* the value as it stands, to edit or replace (Ctrl-U clears it) */
+	snprintf(now, sizeof now, "%.6g", app->model.gravity);
+	input_start(app, TUI_IN_GRAVITY, "gravity [m/s^2]:", now);
+	return TUI_REDRAW;
+}
+
+unsigned
 tui_act_reset(tui_app *app, int key)
 {
 	tui_state st;

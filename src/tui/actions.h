@@ -21,6 +21,7 @@ unsigned tui_act_nudge(tui_app *app, int key);
 unsigned tui_act_value(tui_app *app, int key);
 unsigned tui_act_lock(tui_app *app, int key);
 unsigned tui_act_gravity(tui_app *app, int key);
+unsigned tui_act_gravity_value(tui_app *app, int key);
 unsigned tui_act_reset(tui_app *app, int key);
 unsigned tui_act_undo(tui_app *app, int key);
 unsigned tui_act_redo(tui_app *app, int key);

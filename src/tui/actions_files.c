@@ -208,6 +208,27 @@ tui_act_in_accept(tui_app *app, int key)
 		tui_edit_describe(what, sizeof what, &app->model, app->row, col, before, v);
 		return tui_edited(app, what);
 	}
+	case TUI_IN_GRAVITY: {
+		double v, before = app->model.gravity;
+		char what[TUI_WHAT_MAX];
+		tl_error err;
+		if (text[0] == '\0') {
+			in->active = 0;
+			return TUI_REDRAW;
+		}
+		if (tl_parse_real(text, &v) != 0) {
+			snprintf(in->error, sizeof in->error, "'%.40s' is not a number", text);
+			return TUI_REDRAW;
+		}
+		if (tui_edit_gravity_value(&app->model, v, &err) != TL_OK) {
+			snprintf(in->error, sizeof in->error, "%s", err.text);
+			return TUI_REDRAW;
+		}
+		in->active = 0;
+		snprintf(what, sizeof what, "gravity %.4g -> %.4g m/s^2%s", before, v,
+			 v > 0.0 || before == 0.0 ? "" : " (off)");
+		return tui_edited(app, what);
+	}
 	case TUI_IN_OPEN:
 		if (text[0] == '\0') {
 			in->active = 0;

@@ -40,6 +40,7 @@ typedef enum tui_screen_id {
 /* What a line being typed is for. */
 typedef enum tui_input_purpose {
 	TUI_IN_VALUE,    /* an exact value for the selected cell */
+	TUI_IN_GRAVITY,  /* the model's gravitational acceleration */
 	TUI_IN_OPEN,     /* a model to open */
 	TUI_IN_SAVE,     /* where to save */
 	TUI_IN_SEAT,     /* an exact value for the selected seat parameter */

@@ -119,6 +119,21 @@ tui_edit_gravity(tl_model *m, const tl_model *file, int on)
 		m->gravity = file->gravity > 0.0 ? file->gravity : TUI_STANDARD_GRAVITY;
 }
 
+tl_status
+tui_edit_gravity_value(tl_model *m, double v, tl_error *err)
+{
+	const tl_param *p = tl_params_find(tl_model_params, tl_model_nparams, "gravity");
+	tl_status st;
+
+	if (p == NULL)
+		return tl_error_set(err, TL_ERR_INVALID, "no gravity key in the model table");
+	st = tl_param_check(p, v * p->to_si, err);
+	if (st != TL_OK)
+		return st;
+	tl_param_set(p, m, v * p->to_si);
+	return TL_OK;
+}
+
 void
 tui_state_get(tui_state *st, const tl_model *m)
 {

@@ -80,6 +80,14 @@ tl_status tui_edit_nudge(tl_model *m, int s, const tui_column *col, double step,
  */
 void tui_edit_gravity(tl_model *m, const tl_model *file, int on);
 
+/*
+ * Set the model's gravitational acceleration to v (m/s^2), checked against
+ * the [model] gravity key's bounds (model.h tl_model_params), as a model
+ * file is; 0 switches gravity off, in the linear model and the impact alike.
+ * On failure nothing changes and err says why.
+ */
+tl_status tui_edit_gravity_value(tl_model *m, double v, tl_error *err);
+
 /* 1 when the linear model has gravity stiffness (the key is on and g > 0). */
 int tui_gravity_stiffness_on(const tl_model *m);
 

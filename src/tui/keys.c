@@ -56,6 +56,10 @@ const tui_key tui_keys[] = {
 	  "Switch gravity stiffness in the linear model on (full Hessian) or off (the paper's "
 	  "eq. 1); the impact keeps gravity.",
 	  "g", "gravity", 3, MAIN, 0, tui_act_gravity },
+	{ { 'E' }, "E",
+	  "Type the model's gravitational acceleration, m/s^2 (checked against its bounds; 0 "
+	  "switches gravity off, for the rear impact too; u undoes it).",
+	  NULL, NULL, 0, MAIN, 0, tui_act_gravity_value },
 	{ { 'R' }, "R", "Reset every value to the model file (can be undone).", NULL, NULL, 0, MAIN,
 	  0, tui_act_reset },
 	{ { 'u' }, "u", "Undo the last edit.", "u", "undo", 2,

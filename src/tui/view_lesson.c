@@ -221,7 +221,14 @@ tui_view_lesson_text(tui_app *app)
 		size_t n = (size_t)ln->len < sizeof buf - 1 ? (size_t)ln->len : sizeof buf - 1;
 		memcpy(buf, c->doc.s + ln->off, n);
 		buf[n] = '\0';
-		tui_put(r, y, 1, tui_attr(ln->role) | (ln->bold ? A_BOLD : 0), buf);
+		/*
+		 * paragraphs are wrapped to the panel; a preformatted line (an
+		 * equation, a table) wider than it is cut with the ellipsis, so a
+		 * formula never shows cut short as if whole (the last column is the
+		 * scroll marks')
+		 */
+		tui_put_cut(r, y, 1, tui_attr(ln->role) | (ln->bold ? A_BOLD : 0), buf, r->w - 2,
+			    tui_sym(app, TUI_SYM_MORE));
 	}
 	/* more above or below: a mark in the last column */
 	if (c->top > 0)
