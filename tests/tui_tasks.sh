@@ -4,6 +4,7 @@
 # answer (lesson 8: after task 2 locks every joint below T1, task 1 asked to
 # lock one more joint, "ndof 0" wanted, and its reference solution left it
 # open).  Gravity's value typed with E in lesson 1 (undo, save, recovery).
+# A preformatted line too wide for the text panel is cut with the ellipsis.
 # And the title bar shows the gravity-stiffness switch inside a
 # lesson, at 80, 100 and 160 columns.  Driven in tmux as tui.sh is.
 . "${top_srcdir:-.}/tests/lib.sh"
@@ -90,6 +91,33 @@ expect_screen "rc=143" "SIGTERM ends it"
 checks=$((checks + 1))
 grep -Eq '^gravity = 0.5([[:space:]]|$)' "$RECOVERY" || fail "the recovery file lacks gravity = 0.5: $(grep gravity "$RECOVERY")"
 rm -f "$RECOVERY"
+
+# a preformatted line wider than the text panel is cut with the ellipsis,
+# not silently (a formula cut short reads as a wrong one); a paragraph wraps
+cat >"$TMPD/cut.txt" <<'EOT'
+@lesson Cut lines
+@model seated-torso
+
+    zeta = -Re(lambda) / |lambda|   and a long tail that cannot fit in the panel of this lesson at all TAILEND
+
+A paragraph line that is much longer than the panel is wide, so that it must be wrapped at a blank and shown whole WRAPEND.
+
+@task T
+Lock T6.
+@goal ndof < start(ndof)
+@solution
+@lock T6
+EOT
+start_app lesson "$TMPD/cut.txt"
+expect_screen "Task 1 of 1" "the test lesson opens"
+expect_screen "zeta = -Re(lambda) / |lambda|" "the formula line's start"
+checks=$((checks + 1))
+screen | grep -F "zeta = -Re(lambda)" | grep -q "…" ||
+	fail "the cut formula line has no ellipsis: $(screen | grep -F 'zeta = -Re(lambda)')"
+expect_no_screen "TAILEND" "the cut part is not shown"
+expect_screen "WRAPEND." "a long paragraph is wrapped and shown whole"
+keys q
+expect_screen "rc=0" "quit the test lesson"
 
 # the title bar shows the gravity-stiffness switch inside a lesson as it
 # does outside (lesson 10's texts send the student there to read it)
