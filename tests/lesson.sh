@@ -428,4 +428,15 @@ for name in $(awk 'NF && !/^METRIC/ { sub(/\(.*/, "", $1); print $1 }' "$TMPD/ou
 		fail "quantity '$name' is not in torsolab-lessons(7)"
 done
 
+# --- every shipped lesson fits 80 columns: the printed lines (its text, the
+# preformatted formulas and tables, the rule, the hints) are at most 78
+# characters, so the application's text panel (78 cells wide at 80 columns
+# and in the 80-column panel beside the model) never has to cut one ---
+for f in "$top_srcdir"/lessons/[0-9]*.txt; do
+	run lesson "$f" --solutions
+	checks=$((checks + 1))
+	long=$(awk 'length($0) > 78 { print length($0) ": " $0 }' "$TMPD/out" | head -3)
+	[ -z "$long" ] || fail "$(basename "$f"): lines over 78 characters: $long"
+done
+
 finish

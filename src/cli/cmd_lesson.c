@@ -170,8 +170,16 @@ print_lesson(const char *spec, int solutions)
 		printf("\nTask %d: %s", t + 1, title ? title : "");
 		free(title);
 		print_part(run, TL_PART_TASK, t, "  ");
-		if (tl_lesson_task_change(l, t)[0])
-			printf("  You may change: %s\n", tl_lesson_task_change(l, t));
+		if (tl_lesson_task_change(l, t)[0]) {
+			/* wrapped as the text is: a long rule would run past the width */
+			char rule[TL_ERROR_MAX], *w;
+			snprintf(rule, sizeof rule, "You may change: %s", tl_lesson_task_change(l, t));
+			if ((w = tl_lesson_wrap(rule, LESSON_WIDTH - 2)) != NULL)
+				print_indented(w, "  ");
+			else
+				printf("  %s\n", rule);
+			free(w);
+		}
 		tl_lesson_task_prediction(l, t, &pred);
 		if (pred.kind != TL_PREDICT_NONE) {
 			char q[TL_ERROR_MAX], *w;
