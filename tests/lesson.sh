@@ -96,7 +96,8 @@ run lesson 1
 expect_stdout "f = 1.3622 Hz from the formula; the eigensolver: f(1) = 1.3622 Hz" \
 	"lesson 1 shows formula and eigensolver side by side"
 expect_stdout "Task 1: Tune the neck to the in-vivo mode" "task title"
-expect_stdout "no: f(1) is 1.362, wanted 1.3 (1.29 to 1.31)" "task state at the start"
+expect_stdout "no: f(1) is 1.362, wanted: hidden until you predict" \
+	"task state at the start, the goal held back until the prediction"
 expect_stdout "You may change: T1.stiffness" "the change rule is shown"
 checks=$((checks + 1))
 grep -q '[{}]' "$TMPD/out" && fail "unfilled fill-in: $(grep '[{}]' "$TMPD/out" | head -3)"
@@ -425,6 +426,17 @@ for name in $(awk 'NF && !/^METRIC/ { sub(/\(.*/, "", $1); print $1 }' "$TMPD/ou
 	checks=$((checks + 1))
 	grep -q -- "$name" "$top_srcdir/man/torsolab-lessons.7.in" ||
 		fail "quantity '$name' is not in torsolab-lessons(7)"
+done
+
+# --- every shipped lesson fits 80 columns: the printed lines (its text, the
+# preformatted formulas and tables, the rule, the hints) are at most 78
+# characters, so the application's text panel (78 cells wide at 80 columns
+# and in the 80-column panel beside the model) never has to cut one ---
+for f in "$top_srcdir"/lessons/[0-9]*.txt; do
+	run lesson "$f" --solutions
+	checks=$((checks + 1))
+	long=$(awk 'length($0) > 78 { print length($0) ": " $0 }' "$TMPD/out" | head -3)
+	[ -z "$long" ] || fail "$(basename "$f"): lines over 78 characters: $long"
 done
 
 finish
