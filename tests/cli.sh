@@ -111,6 +111,23 @@ run modes
 expect_stdout "Linearisation: gravity stiffness off (the paper's eq. 1" "modes names the linearisation"
 run modes --gravity-stiffness on
 expect_stdout "unstable: divergence (buckling) mode" "the paper's joints buckle with gravity stiffness"
+# ... and a buckled posture has no steady-state response: frf (table and CSV)
+# and plot frf refuse it with one line naming the growing root, exit 1 (a
+# figure undefined for a result); the rate is the unstable root's Re lambda
+RATE=$(sed -n 's/.*(Re lambda = \([0-9.]*\) 1\/s > 0.*/\1/p' "$TMPD/out")
+MODE=$(awk '/^Undamped modes/ { u = 1 } u && /unstable: divergence/ { print $1; exit }' "$TMPD/out")
+for args in "frf" "frf --csv" "plot frf --text" "plot frf -o $TMPD/buckled.png"; do
+	run $args --gravity-stiffness on
+	expect_status 1 "$args of a buckled posture"
+	expect_stderr_line "no steady-state response: the posture buckles (undamped mode $MODE grows at $RATE 1/s)" \
+		"$args of a buckled posture names the root"
+	checks=$((checks + 1))
+	test -s "$TMPD/out" && fail "$args of a buckled posture wrote to stdout: $(head -c 200 "$TMPD/out")"
+done
+checks=$((checks + 1))
+test -e "$TMPD/buckled.png" && fail "plot frf -o wrote a figure of a buckled posture"
+run modes --gravity-stiffness on
+expect_stdout "(half-power estimates skipped: no steady-state response" "modes skips half-power for a buckled posture"
 
 # human output carries the targets and the paper beside the model
 run modes

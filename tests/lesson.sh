@@ -142,6 +142,18 @@ run lesson 1 --eval 'with(f(1), 2, f(1))'
 expect_status 1 "with() of a quantity that is not a parameter"
 expect_stderr_line "P must be a parameter" "with()'s first argument is a parameter"
 
+# --- a buckled state has no frequency response: an error with its growth rate ---
+# lesson 1's pendulum with k = 1 < m g h: J l^2 + c l + (k - m g h) = 0 has the
+# root l = (-c + sqrt(c^2 - 4 J (k - m g h))) / 2J > 0 (J about the pivot)
+want=$(awk 'BEGIN { J = 0.0566 + 6.2 * 0.137^2; c = 0.6; d = 1 - 6.2 * 9.80665 * 0.137;
+	printf "%.4g", (-c + sqrt(c * c - 4 * J * d)) / (2 * J) }')
+for e in 'frf(mass, 2)' 'frf_phase(T1.x, 2)' 'frf_avg(mass, 1, 5)' 'peak_mag(mass, 1)'; do
+	run lesson 1 --eval "with(T1.stiffness, 1, $e)"
+	expect_status 1 "lesson 1 --eval $e of a buckled pendulum"
+	expect_stderr_line "no steady-state response: the posture buckles (undamped mode 1 grows at $want 1/s)" \
+		"$e of a buckled pendulum: the reason and the closed-form growth rate $want"
+done
+
 # --- sobol_first/sobol_total against a closed form ---
 # Y = X1 X2, X1 = k_T1 uniform on [10, 30], X2 = c_T1 uniform on [1, 2],
 # independent: V1 = Var X1 (E X2)^2, V2 = (E X1)^2 Var X2, V12 = Var X1

@@ -472,7 +472,21 @@ expect_screen "! buckles       $WEAK k<mgh" "a buckling row naming $WEAK, not a 
 keys N
 expect_screen "buckling: grows as e^" "its shape panel says it grows, not vibrates"
 expect_screen "not a vibration" "and does not animate it as a cycle"
-keys u q
+# a buckled posture has no steady state: the FRF panel says so in place of a
+# curve, with the growth rate `frf` refuses with (both from tl_analysis_steady)
+BUCKLE=$("$TORSOLAB" frf --gravity-stiffness on -m "$SHIPPED" 2>&1 | sed 's/^torsolab: //')
+checks=$((checks + 1))
+case $BUCKLE in
+"no steady-state response: the posture buckles (undamped mode "*" grows at "*" 1/s)") ;;
+*) fail "setup: frf --gravity-stiffness on gave '$BUCKLE'" ;;
+esac
+expect_screen "no steady-state response: the posture buckles" "the FRF panel refuses a buckled posture"
+checks=$((checks + 1))
+screen | tr -s ' \n' '  ' | grep -qF "$BUCKLE" ||
+	fail "the FRF panel does not give frf's reason '$BUCKLE'"
+keys u
+expect_no_screen "no steady-state response" "gravity stiffness undone: the FRF is back"
+keys q
 expect_screen "rc=0" "quit after the buckling view"
 
 # a pauses the mode shape's animation and says so; a again resumes it

@@ -61,6 +61,9 @@ cmd_frf(int argc, char **argv)
 		return rc;
 	if (tl_analysis_run(&m, grav, &a, &err) != TL_OK)
 		return cli_fail(&err);
+	/* a buckled or fluttering chain has no steady state to tabulate: exit 1, not numbers */
+	if (tl_analysis_steady(&a, NULL, &err) != TL_OK)
+		return cli_fail(&err);
 	if ((rc = cli_frf_points("frf", &fo, &m, &a.lin, pts, &np)) != 0)
 		return rc;
 

@@ -41,7 +41,9 @@ const cli_command cli_commands[] = {
 	  "      --step DF        frequency step, Hz (default 0.05)\n"
 	  "      --points P,...   joints or segment names (their CG) to report\n"
 	  "                       (default: every joint above the base and the top segment's CG)\n"
-	  "      --gravity-stiffness on|off, --lock J,..., --unlock J,...  as for modes\n" },
+	  "      --gravity-stiffness on|off, --lock J,..., --unlock J,...  as for modes\n"
+	  "  A model with a growing root (a buckled posture) has no steady-state response:\n"
+	  "  frf names the root and exits 1.\n" },
 	{ "lesson", cmd_lesson,
 	  "lesson [N|NAME [--solutions | --eval EXPR [--after K]]] | --check [LESSON...] | --functions",
 	  "list the lessons, show one with its numbers filled in, or check them all",

@@ -280,7 +280,10 @@ report_halfpower(FILE *fp, const tl_model *m, const tl_analysis *a)
 	double complex *h = malloc(sizeof(double complex) * NCH * (size_t)npts);
 	tl_error err;
 
-	if (f == NULL || mag == NULL || h == NULL) {
+	if (f == NULL || mag == NULL || h == NULL || tl_analysis_steady(a, NULL, &err) != TL_OK) {
+		/* a growing root: no steady state, so no peaks to read damping from */
+		if (f != NULL && mag != NULL && h != NULL)
+			fprintf(fp, "\n(half-power estimates skipped: %s)\n", err.text);
 		free(f);
 		free(mag);
 		free(h);

@@ -6,6 +6,7 @@
 #include "analysis.h"
 
 #include <complex.h>
+#include <stdio.h>
 #include <string.h>
 
 tl_status
@@ -27,6 +28,33 @@ tl_analysis_run(const tl_model *m, tl_gravity_mode gravity, tl_analysis *a, tl_e
 		return st;
 	tl_modal_match(&a->dmp, &a->und, a->match, a->mac);
 	return TL_OK;
+}
+
+tl_status
+tl_analysis_steady(const tl_analysis *a, int *root, tl_error *err)
+{
+	int worst = -1;
+	char which[48];
+
+	for (int i = 0; i < a->dmp.nmodes; i++) {
+		double g = creal(a->dmp.mode[i].lambda);
+		if (a->dmp.mode[i].kind == TL_ROOT_UNSTABLE && g > 0 &&
+		    (worst < 0 || g > creal(a->dmp.mode[worst].lambda)))
+			worst = i;
+	}
+	if (root != NULL)
+		*root = worst;
+	if (worst < 0)
+		return TL_OK;
+	if (a->match[worst] >= 0)
+		snprintf(which, sizeof which, "undamped mode %d", a->match[worst] + 1);
+	else
+		snprintf(which, sizeof which, "a root");
+	return tl_error_set(err, TL_ERR_UNDEFINED,
+			    "no steady-state response: %s (%s grows at %.4g 1/s)",
+			    a->dmp.mode[worst].complex_pair ? "the chain flutters"
+							    : "the posture buckles",
+			    which, creal(a->dmp.mode[worst].lambda));
 }
 
 int

@@ -24,6 +24,22 @@ tl_status tl_analysis_run(const tl_model *m, tl_gravity_mode gravity, tl_analysi
 			  tl_error *err);
 
 /*
+ * Whether the chain has a steady-state response to harmonic motion.  The
+ * frequency response H(i omega) = (K - omega^2 M + i omega C)^-1 F is the
+ * limit of the motion after the transient has died out; with a root of
+ * Re lambda > 0 the transient grows as e^{Re lambda t} instead, so H is a
+ * number of no motion the chain reaches (a buckled posture falls over).
+ * Returns TL_OK when no root has Re lambda > 0; else TL_ERR_UNDEFINED with
+ * one line naming the fastest-growing root, e.g. "no steady-state response:
+ * the posture buckles (undamped mode 1 grows at 5.195 1/s)" -- a divergence (a real
+ * root) is named by its undamped mode (the one of negative omega^2; the
+ * damped list does not number it), a
+ * flutter (a complex root) "the chain flutters".  *root (may be NULL) gets
+ * the root's index into a->dmp.mode, or -1.
+ */
+tl_status tl_analysis_steady(const tl_analysis *a, int *root, tl_error *err);
+
+/*
  * Share of a damped mode's strain energy stored in each joint spring:
  *   e_d = k_d |x_d|^2 / sum_i k_i |x_i|^2      (d = degree of freedom)
  * with k the joint stiffnesses (the diagonal of Ks; gravity's geometric

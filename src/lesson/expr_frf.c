@@ -6,6 +6,9 @@
  * half-power peaks.  A channel is "mass" (the apparent mass along the
  * lesson's excitation) or POINT.x, POINT.z, POINT.pitch; the parser packs a
  * point channel as sub = kind | ptkind << 8 with the segment in arg.
+ * A state with a growing root (a buckled posture) has no steady-state
+ * response: every function here is then an error saying so
+ * (tl_analysis_steady), never a number of a motion the chain cannot reach.
  */
 #include "config.h"
 #include "expr_int.h"
@@ -49,6 +52,8 @@ frf_curve(tl_expr_state *s, int sub, int seg, const tl_expr_frf **out, tl_error 
 			return TL_OK;
 		}
 	}
+	if ((st = tl_analysis_steady(&s->an, NULL, err)) != TL_OK)
+		return st;
 	st = channel_of(s, sub, seg, &ch, err);
 	if (st != TL_OK)
 		return st;
@@ -103,7 +108,8 @@ response_at(const tl_expr_call *k, double complex *h, tl_error *err)
 	if (!(k->x[1] > 0))
 		return tl_error_set(err, TL_ERR_RANGE, "%s: the frequency must be > 0 Hz, not %g",
 				    k->f->name, k->x[1]);
-	if ((st = channel_of(k->s, k->nd->sub[0], k->nd->arg[0], &ch, err)) != TL_OK ||
+	if ((st = tl_analysis_steady(&k->s->an, NULL, err)) != TL_OK ||
+	    (st = channel_of(k->s, k->nd->sub[0], k->nd->arg[0], &ch, err)) != TL_OK ||
 	    (st = tl_frf_eval(&k->s->an.lin, k->s->exc, k->x[1], &w, &v, err)) != TL_OK)
 		return st;
 	*h = tl_frf_channel_value(&v, ch);

@@ -309,6 +309,9 @@ tl_linfig_frf(const tl_analysis *a, const char *model_name, const tl_linfig_frf_
 	*out = NULL;
 	if (n < 2)
 		return tl_error_set(err, TL_ERR_RANGE, "the frequency grid needs two points or more");
+	/* a growing root: H describes no motion the chain reaches (analysis.h) */
+	if ((st = tl_analysis_steady(a, NULL, err)) != TL_OK)
+		return st;
 	if (o->npoints < 0 || o->npoints > TL_MAX_POINTS)
 		return tl_error_set(err, TL_ERR_RANGE, "too many points");
 	for (int k = 0; k < o->npoints; k++)

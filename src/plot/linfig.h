@@ -81,7 +81,8 @@ typedef struct tl_linfig_frf_opts {
 
 /*
  * FRF figure: apparent mass in the excitation direction, transmissibility
- * of each point in z and in x.  Errors: those of tl_frf_eval, RANGE, NOMEM.
+ * of each point in z and in x.  Errors: those of tl_frf_eval, RANGE, NOMEM,
+ * UNDEFINED for a chain with a growing root (tl_analysis_steady).
  */
 tl_status tl_linfig_frf(const tl_analysis *a, const char *model_name,
 			const tl_linfig_frf_opts *o, tl_figure **out, tl_error *err);

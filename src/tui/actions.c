@@ -331,7 +331,8 @@ tui_act_gnuplot(tui_app *app, int key)
 	tl_linfig_frf_opts o;
 	int points[2], np = 0;
 	tl_figure *fig;
-	tl_error err;
+	tl_error err, ferr;
+	tl_status st;
 
 	(void)key;
 	if (a == NULL) {
@@ -348,17 +349,23 @@ tui_act_gnuplot(tui_app *app, int key)
 	o.npoints = np;
 	o.logx = 1;
 	o.targets = app->have_targets ? &app->targets : NULL;
-	if (tl_linfig_frf(a, app->model.name, &o, &fig, &err) != TL_OK) {
-		tui_app_message(app, TUI_R_ERROR, "FRF figure: %s", err.text);
+	/* a buckled posture has no FRF (tl_analysis_steady) but its mode shapes
+	 * show how it buckles: the shapes still go, the reason stays said */
+	st = tl_linfig_frf(a, app->model.name, &o, &fig, &ferr);
+	if (st == TL_OK)
+		tui_figjob_send(app, fig, "frf");
+	else if (st != TL_ERR_UNDEFINED) {
+		tui_app_message(app, TUI_R_ERROR, "FRF figure: %s", ferr.text);
 		return TUI_REDRAW;
 	}
-	tui_figjob_send(app, fig, "frf");
 	if (tl_linfig_modes(a, app->model.name, NULL, 0, TL_SHAPE_DEFAULT_SCALE, 1, &fig, &err) !=
 	    TL_OK) {
 		tui_app_message(app, TUI_R_ERROR, "mode-shape figure: %s", err.text);
 		return TUI_REDRAW;
 	}
 	tui_figjob_send(app, fig, "modes");
+	if (st != TL_OK)
+		tui_app_message(app, TUI_R_WARN, "no FRF figure: %s", ferr.text);
 	return TUI_REDRAW;
 }
 

@@ -95,12 +95,19 @@ sweep(tui_results *r, const tl_analysis *a, tl_error *err)
 	tl_status st;
 
 	r->frf_valid = 0;
+	r->frf_why[0] = '\0';
 	r->npts = tl_frf_grid_count(&r->grid);
 	if (r->npts <= 0 || r->npts > TUI_FRF_MAX_POINTS)
 		return tl_error_set(err, TL_ERR_RANGE, "FRF grid of %d points", r->npts);
 	if (resolve_channel(&a->lin, r->channel, r->exc, &ch) != 0) {
 		r->channel = TUI_CH_MASS;   /* a model without a T1 joint: always available */
 		resolve_channel(&a->lin, r->channel, r->exc, &ch);
+	}
+	/* a buckled posture is a result (the mode table shows it), its FRF none:
+	 * say why in place of the plot, and let the analysis stand */
+	if (tl_analysis_steady(a, NULL, err) != TL_OK) {
+		snprintf(r->frf_why, sizeof r->frf_why, "%s", err->text);
+		return TL_OK;
 	}
 	st = tl_frf_sweep(&a->lin, &a->dmp, r->exc, &r->grid, &ch, 1, r->h, err);
 	if (st != TL_OK)

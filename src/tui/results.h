@@ -76,6 +76,9 @@ typedef struct tui_results {
 	tui_channel channel;
 	tl_excitation exc;
 	int frf_valid;
+	/* why there is no FRF although the analysis succeeded ("" otherwise):
+	 * a growing root leaves no steady state (tl_analysis_steady) */
+	char frf_why[TL_ERROR_MAX];
 	double f[TUI_FRF_MAX_POINTS];
 	double mag[TUI_FRF_MAX_POINTS];
 	double complex h[TUI_FRF_MAX_POINTS];

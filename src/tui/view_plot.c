@@ -234,7 +234,9 @@ tui_view_frf(tui_app *app)
 	if (p->ntargets > 0)
 		tui_put(r, 0, 2 + x, tui_attr(TUI_R_MARKER), "| targets");
 	if (!app->res.frf_valid) {
-		tui_put(r, 1, 1, tui_attr(TUI_R_ERROR), app->res.error);
+		/* wrapped: the panel is narrow at 80 columns and the reason is the whole content */
+		tui_wrap(app->res.frf_why[0] ? app->res.frf_why : app->res.error, r->w - 2, r, 1, 1,
+			 tui_attr(TUI_R_ERROR));
 		return;
 	}
 	p->cv_frf = canvas_sized(p->cv_frf, r->w, r->h - 1);
