@@ -424,6 +424,24 @@ if command -v gnuplot >/dev/null 2>&1; then
 	done
 	expect_screen "written: " "the status line names the files written" 20
 	expect_screen "$TMPD/torsolab-" "with their paths"
+	# G draws at the sizes `torsolab plot` lays its figures out for (the
+	# figure carries them): 900x600 crammed the FRF's ticks and cut the modes'
+	png_size() {  # WIDTHxHEIGHT from the IHDR chunk
+		od -An -tu1 -j16 -N8 "$1" |
+			awk '{ printf "%dx%d", (($1 * 256 + $2) * 256 + $3) * 256 + $4, (($5 * 256 + $6) * 256 + $7) * 256 + $8 }'
+	}
+	for f in frf modes; do
+		"$TORSOLAB" plot $f -m "$MODEL" -o "$TMPD/cli-$f.png"
+		checks=$((checks + 1))
+		[ "$(png_size "$TMPD/torsolab-$f.png")" = "$(png_size "$TMPD/cli-$f.png")" ] ||
+			fail "G's $f figure is $(png_size "$TMPD/torsolab-$f.png"), plot $f's $(png_size "$TMPD/cli-$f.png")"
+	done
+	# 900x900 for the three stacked FRF panels, 300 px a mode shape side by side
+	NOSC=$("$TORSOLAB" modes --csv -m "$MODEL" | awk 'END { print NR - 1 }')
+	checks=$((checks + 1))
+	[ "$(png_size "$TMPD/cli-frf.png")" = 900x900 ] &&
+		[ "$(png_size "$TMPD/cli-modes.png" | cut -dx -f1)" = $((NOSC * 300)) ] ||
+		fail "plot frf and modes are $(png_size "$TMPD/cli-frf.png") and $(png_size "$TMPD/cli-modes.png"), not 900x900 and $((NOSC * 300)) wide"
 	keys G
 	checks=$((checks + 1))
 	wait_file "$TMPD/torsolab-modes-2.png" 20 || fail "a second G did not write torsolab-modes-2.png"

@@ -193,15 +193,19 @@ render_fail(const tl_error *err)
 }
 
 static int
-output_figure(const tl_figure *fig, const plot_opts *o, const char *name, int def_w, int def_h)
+output_figure(const tl_figure *fig, const plot_opts *o, const char *name)
 {
 	tl_gp_opts go;
 	tl_error err;
 
 	if (!o->output && !o->window && !o->script_dir)
 		return print_text(fig, o);
-	go.width = o->px_w ? o->px_w : def_w;
-	go.height = o->px_h ? o->px_h : def_h;
+	/* the size the figure was laid out for (the application's G uses it too) */
+	tl_gp_size(fig, &go.width, &go.height);
+	if (o->px_w)
+		go.width = o->px_w;
+	if (o->px_h)
+		go.height = o->px_h;
 	go.overwrite = o->force;
 	if (o->output) {
 		if (tl_gp_format_from_path(o->output, &go.format) != 0)
@@ -298,12 +302,7 @@ plot_modes(const plot_opts *o, const tl_model *m, const tl_analysis *a)
 	if (tl_linfig_modes(a, m->name, o->modes_arg ? sel : NULL, nsel, o->scale, frames, &fig,
 			    &err) != TL_OK)
 		return cli_fail(&err);
-	{
-		/* the height from the shapes' aspect: no empty band under the title */
-		int w = fig->npanels * 300 > 600 ? fig->npanels * 300 : 600;
-		rc = output_figure(fig, o, o->animate ? "torsolab-modes-anim" : "torsolab-modes",
-				   w, tl_gp_fit_height(fig, o->px_w ? o->px_w : w, 640));
-	}
+	rc = output_figure(fig, o, o->animate ? "torsolab-modes-anim" : "torsolab-modes");
 	tl_figure_free(fig);
 	return rc;
 }
@@ -333,7 +332,7 @@ plot_frf(const plot_opts *o, const tl_model *m, const tl_analysis *a)
 	fo.targets = ht ? &t : NULL;
 	if (tl_linfig_frf(a, m->name, &fo, &fig, &err) != TL_OK)
 		return cli_fail(&err);
-	rc = output_figure(fig, o, "torsolab-frf", o->phase ? 1200 : 900, o->phase ? 1000 : 900);
+	rc = output_figure(fig, o, "torsolab-frf");
 	tl_figure_free(fig);
 	return rc;
 }
@@ -437,16 +436,16 @@ plot_impact(const plot_opts *o)
 			rc = cli_fail(&err);
 			goto done;
 		}
-		rc = output_figure(fig, o, "torsolab-impact-anim",
-				   nruns * 450 > 500 ? nruns * 450 : 500, 560);
+		fig->px_width = nruns * 450 > 500 ? nruns * 450 : 500;
+		fig->px_height = 560;
+		rc = output_figure(fig, o, "torsolab-impact-anim");
 	} else {
 		if (tl_impact_figure(runs, nruns, npanels ? panels : NULL, npanels, title, &fig,
 				     &err) != TL_OK) {
 			rc = cli_fail(&err);
 			goto done;
 		}
-		rc = output_figure(fig, o, "torsolab-impact", fig->npanels > 3 ? 1300 : 900,
-				   fig->npanels > 3 ? 760 : 280 * fig->npanels + 60);
+		rc = output_figure(fig, o, "torsolab-impact");
 	}
 done:
 	tl_figure_free(fig);
@@ -492,10 +491,13 @@ plot_sweep(const plot_opts *o)
 		cli_error("%s: %s", o->study, err.text);
 		return st == TL_ERR_NOMEM ? TL_EXIT_SOFTWARE : TL_EXIT_DATAERR;
 	}
+	if (fig->px_width == 0) {
+		fig->px_width = 900;
+		fig->px_height = o->tornado ? 120 + 70 * fig->panel[0].nseries / 2 + 200
+				 : o->map ? 720 : 640;
+	}
 	rc = output_figure(fig, o, o->map ? "torsolab-sweep-map"
-				   : o->tornado ? "torsolab-sweep-tornado" : "torsolab-sweep",
-			   900, o->tornado ? 120 + 70 * fig->panel[0].nseries / 2 + 200
-				: o->map ? 720 : 640);
+				   : o->tornado ? "torsolab-sweep-tornado" : "torsolab-sweep");
 	tl_figure_free(fig);
 	return rc;
 }

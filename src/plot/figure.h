@@ -136,6 +136,10 @@ typedef struct tl_figure {
 	int nframes;                  /* 1 for a still figure */
 	char **frame_title;           /* NULL or nframes owned strings (appended to title) */
 	double frame_delay;           /* animation: seconds per frame */
+	/* the pixel size its builder laid it out for (0: the renderer's default),
+	 * so every face that renders it (plot -o, the application's G) draws the
+	 * same picture: tl_gp_size */
+	int px_width, px_height;
 } tl_figure;
 
 /* The palette as RGB (0xRRGGBB), TL_FIG_NCOLORS + 1 entries (the last: muted). */

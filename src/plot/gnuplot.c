@@ -219,7 +219,10 @@ key_position(tl_legend_pos pos)
 	case TL_LEGEND_TOP_LEFT: return "top left";
 	case TL_LEGEND_BOTTOM_RIGHT: return "bottom right";
 	case TL_LEGEND_BOTTOM_LEFT: return "bottom left";
-	case TL_LEGEND_BELOW: return "at screen 0.5, screen 0.01 center bottom horizontal";
+	/* a row: each sample before its name and a gap after it (width), so a
+	 * sample reads as its own name's, not as the next one's */
+	case TL_LEGEND_BELOW:
+		return "at screen 0.5, screen 0.005 center bottom horizontal reverse Left width 3";
 	}
 	return "top right";
 }
@@ -543,6 +546,13 @@ choose_layout(const tl_figure *fig, int *rows, int *cols)
 		*rows = n <= 4 ? 2 : n <= 6 ? 2 : n <= 9 ? 3 : 4;
 		*cols = (n + *rows - 1) / *rows;
 	}
+}
+
+void
+tl_gp_size(const tl_figure *fig, int *width, int *height)
+{
+	*width = fig != NULL && fig->px_width > 0 ? fig->px_width : TL_GP_DEFAULT_WIDTH;
+	*height = fig != NULL && fig->px_height > 0 ? fig->px_height : TL_GP_DEFAULT_HEIGHT;
 }
 
 int

@@ -95,6 +95,13 @@ size_t tl_gp_quote(char *dst, size_t size, const char *text);
 int tl_gp_fit_height(const tl_figure *fig, int width, int height);
 
 /*
+ * The pixel size to render fig at when the user names none: the one its
+ * builder laid it out for (tl_figure.px_width, px_height), else
+ * TL_GP_DEFAULT_WIDTH x TL_GP_DEFAULT_HEIGHT.
+ */
+void tl_gp_size(const tl_figure *fig, int *width, int *height);
+
+/*
  * Write the script DIR/NAME.gp and the data DIR/NAME.dat for fig; the script
  * reads NAME.dat and writes NAME.EXT (format o->format) in its working
  * directory.  NAME must be a plain file name ([A-Za-z0-9._-]).  When

@@ -161,6 +161,9 @@ tl_impact_figure(const tl_history *runs, int nruns, const tl_hist_channel *panel
 	}
 	free(tx);
 	free(yv);
+	/* more than three channels: two columns; else a row of 280 px each */
+	fig->px_width = fig->npanels > 3 ? 1300 : 900;
+	fig->px_height = fig->npanels > 3 ? 760 : 280 * fig->npanels + 60;
 	*out = fig;
 	return TL_OK;
 fail:

@@ -8,6 +8,7 @@
  */
 #include "config.h"
 #include "linfig.h"
+#include "gnuplot.h"
 
 #include <complex.h>
 #include <math.h>
@@ -238,6 +239,10 @@ tl_linfig_modes(const tl_analysis *a, const char *model_name, const int *modes, 
 	}
 	free(xs);
 	free(zs);
+	/* 300 px a panel side by side (600 at least): five shapes' titles and
+	 * ticks fit; the height from the shapes' aspect, no empty band */
+	fig->px_width = fig->npanels * 300 > 600 ? fig->npanels * 300 : 600;
+	fig->px_height = tl_gp_fit_height(fig, fig->px_width, 640);
 	*out = fig;
 	return TL_OK;
 fail:
@@ -359,11 +364,19 @@ tl_linfig_frf(const tl_analysis *a, const char *model_name, const tl_linfig_frf_
 		for (int which = 0; which <= o->phase; which++) {
 			char pt[TL_FIG_TEXT_MAX];
 			tl_panel *p;
+			/* both ends named: "a_z / a_z" read as a number over itself; the
+			 * numerator is the legend's point (the one point when alone) */
+			char num[64];   /* a joint name or "SEGMENT CG" */
+			if (o->npoints == 1)
+				point_label(lin, o->points[0], num, sizeof num);
+			else
+				snprintf(num, sizeof num, "point");
 			if (panel == 0)
-				snprintf(pt, sizeof pt, "apparent mass F_%c / a_%c%s", o->exc == TL_EXCITE_Z ? 'z' : 'x',
+				snprintf(pt, sizeof pt, "apparent mass: seat F_%c / seat a_%c%s",
+					 o->exc == TL_EXCITE_Z ? 'z' : 'x',
 					 o->exc == TL_EXCITE_Z ? 'z' : 'x', which ? ", phase" : "");
 			else
-				snprintf(pt, sizeof pt, "transmissibility a_%c / a_%c%s",
+				snprintf(pt, sizeof pt, "transmissibility: %s a_%c / seat a_%c%s", num,
 					 panel == 1 ? 'z' : 'x', o->exc == TL_EXCITE_Z ? 'z' : 'x',
 					 which ? ", phase" : "");
 			p = tl_figure_add_panel(fig, pt, err);
@@ -435,6 +448,10 @@ tl_linfig_frf(const tl_analysis *a, const char *model_name, const tl_linfig_frf_
 				p->legend = 0;
 		}
 	}
+	/* three panels stacked, each tall enough for its tick labels and the
+	 * total mass's label off the axis; with phases, six in two columns */
+	fig->px_width = o->phase ? 1200 : 900;
+	fig->px_height = o->phase ? 1000 : 900;
 	*out = fig;
 	fig = NULL;
 done:

@@ -13,9 +13,6 @@
 #include <string.h>
 #include <unistd.h>
 
-/* PNG size, pixels (gnuplot.h's default figure size). */
-#define FIG_WIDTH TL_GP_DEFAULT_WIDTH
-#define FIG_HEIGHT TL_GP_DEFAULT_HEIGHT
 /* Numbered names tried before giving up on a directory. */
 #define MAX_NUMBERED 999
 
@@ -95,7 +92,10 @@ static tl_status
 start(tui_app *app, int k, int window, tl_error *err)
 {
 	struct tui_figjobs *J = app->figjobs;
-	tl_gp_opts o = { window ? TL_GP_WINDOW : TL_GP_PNG, FIG_WIDTH, FIG_HEIGHT, 0 };
+	tl_gp_opts o = { window ? TL_GP_WINDOW : TL_GP_PNG, 0, 0, 0 };
+
+	/* the size its builder laid it out for: the picture `torsolab plot` draws */
+	tl_gp_size(J->j[k].fig, &o.width, &o.height);
 
 	J->j[k].window = window;
 	J->j[k].dest[0] = '\0';
