@@ -305,6 +305,83 @@ test_dash_steep(void)
 	}
 }
 
+/*
+ * Every series of a panel distinct without colour (NO_COLOR): eight series
+ * of one colour with the panel's styles in turn (tl_series_nth_style), and a
+ * horizontal reference line.  The legend's samples differ pairwise and none
+ * is the reference line's glyph; a series with a mark shows its glyph on
+ * its own curve's row; the (dash, mark) pairs stay unique for 16 series.
+ */
+static void
+test_distinct_styles(void)
+{
+	enum { NS = 8 };
+	double x[NPTS], y[NPTS];
+	tl_panel *p;
+	tl_figure *fig = panel_figure(0, 10, 0, NS, &p);
+	tl_canvas *c = tl_canvas_alloc(120, 40);
+	char row[8192], sample[NS][32];
+	int nsample = 0;
+
+	for (int k = 0; k < NS; k++) {
+		char lab[8];
+		tl_series *s;
+		snprintf(lab, sizeof lab, "S%d", k);
+		line_points(0, 10, k + 0.5, k + 0.5, x, y);
+		s = tl_panel_add_series(p, lab, x, y, NPTS, 1, NULL);
+		s->color = 0;
+		tl_series_nth_style(s, k);
+	}
+	tl_panel_add_marker(p, 0, 0.25, "", NULL);
+	CHECK(tl_canvas_draw(c, fig, 0, TL_TEXT_BRAILLE, NULL) == TL_OK, "styles: drawn");
+	for (int r = 0; r < tl_canvas_height(c) && nsample == 0; r++) {
+		char *e;
+		tl_canvas_row(c, r, row, sizeof row);
+		if (strstr(row, " S0") == NULL || strstr(row, " S7") == NULL)
+			continue;
+		/* entries "SAMPLE Sk" two blanks apart: the sample is the text before " Sk" */
+		for (int k = 0; k < NS; k++) {
+			char lab[8];
+			snprintf(lab, sizeof lab, " S%d", k);
+			e = strstr(row, lab);
+			if (e == NULL)
+				break;
+			char *b = e;
+			while (b > row && b[-1] != ' ')
+				b--;
+			snprintf(sample[nsample], sizeof sample[nsample], "%.*s", (int)(e - b), b);
+			nsample++;
+		}
+	}
+	CHECK(nsample == NS, "styles: the legend row holds all %d entries (%d)", NS, nsample);
+	for (int i = 0; i < nsample; i++) {
+		CHECK(strstr(sample[i], "\xe2\x94\x88") == NULL,
+		      "styles: S%d's sample '%s' is the reference line's glyph", i, sample[i]);
+		for (int j = 0; j < i; j++)
+			CHECK(strcmp(sample[i], sample[j]) != 0, "styles: S%d and S%d share the sample '%s'",
+			      j, i, sample[i]);
+	}
+	for (int k = 0; k < NS; k++) {
+		const tl_series *s = &p->series[k];
+		int col, r;
+		char g[2] = { s->mark > 0 ? TL_FIG_MARKS[s->mark - 1] : 0, 0 };
+		if (!s->mark)
+			continue;
+		CHECK(tl_canvas_map(c, 0, 5.0, k + 0.5, &col, &r) == 0, "styles: S%d maps", k);
+		tl_canvas_row(c, r, row, sizeof row);
+		CHECK(strstr(row, g) != NULL, "styles: S%d's mark '%s' is not on its row: %s", k, g, row);
+	}
+	for (int i = 0; i < 16; i++)
+		for (int j = 0; j < i; j++) {
+			tl_series a, b;
+			tl_series_nth_style(&a, i);
+			tl_series_nth_style(&b, j);
+			CHECK(a.dash != b.dash || a.mark != b.mark, "styles: series %d and %d alike", j, i);
+		}
+	tl_canvas_free(c);
+	tl_figure_free(fig);
+}
+
 /* Titles, axis titles and tick labels appear. */
 static void
 test_labels(void)
@@ -592,6 +669,7 @@ main(void)
 	test_marker(TL_TEXT_BRAILLE, "braille");
 	test_two_series();
 	test_dash_steep();
+	test_distinct_styles();
 	test_labels();
 	test_narrow_titles_and_legend();
 	test_ascii_only();

@@ -15,8 +15,15 @@
 #include <string.h>
 
 
-/* Legend samples per dash (Unicode box drawing), three cells each. */
-static const char *const legend_sample[4] = { "───", "╌╌╌", "┄┄┄", "─·─" };
+/*
+ * Legend samples per dash (Unicode), three cells each, one string a cell.
+ * Dotted is middle dots: the triple dash it was looked like the quadruple
+ * dash '┈' of a horizontal marker line, and reference lines keep a style of
+ * their own.  A series with a mark shows its glyph in the middle cell.
+ */
+static const char *const legend_sample[TL_FIG_NDASH][3] = {
+	{ "─", "─", "─" }, { "╌", "╌", "╌" }, { "·", "·", "·" }, { "─", "·", "─" }
+};
 
 /* ---- layout ---- */
 
@@ -100,7 +107,11 @@ draw_legend(tl_canvas *c, const tl_panel *p, int col, int row, int maxw)
 		} else if (s->style == TL_STYLE_POINTS) {
 			canvas_put_text(c, x, row, " \xe2\x80\xa2 ", attr, 3);   /* U+2022 bullet */
 		} else {
-			canvas_put_text(c, x, row, legend_sample[s->dash & 3], attr, 3);
+			const char *const *ls = legend_sample[s->dash & 3];
+			char mid[2] = { s->mark > 0 ? TL_FIG_MARKS[(s->mark - 1) % TL_FIG_NMARKS] : 0, 0 };
+			canvas_put_text(c, x, row, ls[0], attr, 1);
+			canvas_put_text(c, x + 1, row, mid[0] ? mid : ls[1], attr, 1);
+			canvas_put_text(c, x + 2, row, ls[2], attr, 1);
 		}
 		x += 4;
 		x += canvas_put_text(c, x, row, s->label, TL_ATTR_LABEL, col + maxw - x);
@@ -544,6 +555,9 @@ draw_panel(tl_canvas *c, const tl_panel *p, int frame, int x0, int y0, int w, in
 
 	for (int k = 0; k < p->nseries; k++)
 		canvas_draw_series(c, &a, &p->series[k], frame);
+	/* marks last: no later curve's dots cover them */
+	for (int k = 0; k < p->nseries; k++)
+		canvas_draw_marks(c, &a, &p->series[k], frame);
 
 	/* axes */
 	draw_y_axis(c, &a, nyt, yt, ylab, ylw);

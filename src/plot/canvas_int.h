@@ -52,4 +52,7 @@ int canvas_to_dots(const plot_area *a, double x, double y, double *fu, double *f
 /* Series s (its frame) into the plot area: clipped dashed lines and point marks. */
 void canvas_draw_series(tl_canvas *c, const plot_area *a, const tl_series *s, int frame);
 
+/* Series s's mark glyphs (tl_series.mark) along its curve; nothing for mark 0 or in ASCII. */
+void canvas_draw_marks(tl_canvas *c, const plot_area *a, const tl_series *s, int frame);
+
 #endif

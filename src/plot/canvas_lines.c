@@ -228,3 +228,42 @@ canvas_draw_series(tl_canvas *c, const plot_area *a, const tl_series *s, int fra
 		have_prev = 1;
 	}
 }
+
+/*
+ * Marks every MARK_SPACING cells across the plot, the first MARK_FIRST + 3 (m - 1)
+ * cells in: series with different marks put theirs in different columns, so
+ * curves that run together still show each glyph.  A mark goes in the cell
+ * of the first data point at or past its column.
+ */
+#define MARK_SPACING 12
+#define MARK_FIRST 2
+
+void
+canvas_draw_marks(tl_canvas *c, const plot_area *a, const tl_series *s, int frame)
+{
+	int f = s->nframes > 1 ? frame : 0;
+	const double *x = s->x + (size_t)f * (size_t)s->n;
+	const double *y = s->y + (size_t)f * (size_t)s->n;
+	int color = s->color >= 0 && s->color <= TL_COLOR_MUTED ? s->color : 0;
+	int next;
+	char g[2];
+
+	if (s->mark <= 0 || c->mode == TL_TEXT_ASCII || s->style == TL_STYLE_POINTS)
+		return;
+	g[0] = TL_FIG_MARKS[(s->mark - 1) % TL_FIG_NMARKS];
+	g[1] = '\0';
+	next = (MARK_FIRST + 3 * (s->mark - 1)) % MARK_SPACING;
+	for (int i = 0; i < s->n; i++) {
+		double fu, fv;
+		int col;
+		if (canvas_to_dots(a, x[i], y[i], &fu, &fv) != 0 || fu < 0 || fv < 0 ||
+		    fu > a->W - 1 || fv > a->H - 1)
+			continue;
+		col = (int)lround(fu) / c->dx;
+		if (col < next)
+			continue;
+		canvas_put_text(c, a->col + col, a->row + (int)lround(fv) / c->dy, g,
+				TL_ATTR_SERIES + color, 1);
+		next = col + MARK_SPACING;
+	}
+}

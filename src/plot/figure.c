@@ -123,6 +123,15 @@ tl_axis_range(tl_axis *ax, double min, double max)
 	ax->max = max;
 }
 
+void
+tl_series_nth_style(tl_series *s, int k)
+{
+	if (k < 0)
+		k = 0;
+	s->dash = k % TL_FIG_NDASH;
+	s->mark = k < TL_FIG_NDASH ? 0 : 1 + (k - TL_FIG_NDASH) % TL_FIG_NMARKS;
+}
+
 tl_series *
 tl_panel_add_series(tl_panel *p, const char *label, const double *x, const double *y, int n,
 		    int nframes, tl_error *err)

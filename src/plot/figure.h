@@ -57,7 +57,15 @@ typedef struct tl_series {
 	tl_series_style style;
 	int color;                    /* 0 .. TL_FIG_NCOLORS-1, or TL_COLOR_MUTED */
 	int dash;                     /* 0 solid, 1 dashed, 2 dotted, 3 dash-dot */
+	int mark;                     /* 0 none; m > 0: TL_FIG_MARKS[m - 1] every few cells of
+				       * a text plot (gnuplot: points), for series the four
+				       * dashes alone cannot tell apart (tl_series_nth_style) */
 } tl_series;
+
+/* Dash patterns, and the glyphs of tl_series.mark (ASCII: one cell wide on any terminal). */
+#define TL_FIG_NDASH 4
+#define TL_FIG_MARKS "ox+#@%"
+#define TL_FIG_NMARKS 6
 
 #define TL_FIG_MAX_CATS 40       /* named positions of a category axis */
 #define TL_FIG_CAT_MAX 32        /* bytes of one name */
@@ -171,6 +179,15 @@ void tl_axis_range(tl_axis *ax, double min, double max);
  */
 tl_series *tl_panel_add_series(tl_panel *p, const char *label, const double *x,
 			       const double *y, int n, int nframes, tl_error *err);
+
+/*
+ * The k-th line style of a panel (k = 0, 1, ...): dash k mod TL_FIG_NDASH,
+ * and from the fifth series on a mark of its own as well (mark
+ * 1 + (k - TL_FIG_NDASH) mod TL_FIG_NMARKS), so that every series of a
+ * panel of up to TL_FIG_NDASH + 12 = 16 (12: the period of the pair) differs
+ * without colour (NO_COLOR, a grey print).
+ */
+void tl_series_nth_style(tl_series *s, int k);
 
 /*
  * Give the panel a map (replacing one it had): grid (x nx values, y ny

@@ -458,7 +458,12 @@ write_plot(tl_strbuf *b, const tl_panel *p, const int *base, const int *empty, i
 			tl_strbuf_addf(b, "'%s.dat' index (%d + tl_frame) ", name, base[k]);
 		else
 			tl_strbuf_addf(b, "'%s.dat' index %d ", name, base[k]);
+		/* a mark (a fifth series and on): points along the line, as the text plot */
+		if (s->mark > 0 && s->style == TL_STYLE_LINES)
+			with = "linespoints";
 		tl_strbuf_addf(b, "using 1:2 with %s ls %d dt %d ", with, ls, (s->dash & 3) + 1);
+		if (s->mark > 0 && s->style == TL_STYLE_LINES)
+			tl_strbuf_addf(b, "pt %d pi -40 ", 5 + s->mark);
 		/* over a map, points are rings: the map's colour shows inside them */
 		if (p->zmap && s->style != TL_STYLE_LINES)
 			tl_strbuf_addf(b, "pt 6 ps 2.5 lw 2.5 ");

@@ -148,7 +148,7 @@ tl_impact_figure(const tl_history *runs, int nruns, const tl_hist_channel *panel
 				goto fail;
 			}
 			s->color = r;
-			s->dash = r % 4;
+			tl_series_nth_style(s, r);
 			any = 1;
 		}
 		if (!any) {

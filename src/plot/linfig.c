@@ -429,7 +429,7 @@ tl_linfig_frf(const tl_analysis *a, const char *model_name, const tl_linfig_frf_
 					goto done;
 				}
 				s->color = (p->nseries - 1) % TL_FIG_NCOLORS;
-				s->dash = (p->nseries - 1) % 4;
+				tl_series_nth_style(s, p->nseries - 1);
 			}
 			if (panel == 0 && !which && !o->logy) {
 				/* from zero: a few per cent of ripple is not a resonance */

@@ -490,7 +490,7 @@ modal_figure(const tui_sweep *sw, const tl_targets *targets, tl_error *err)
 			if (s == NULL)
 				goto fail;
 			s->color = k % TL_FIG_NCOLORS;
-			s->dash = k % 4;
+			tl_series_nth_style(s, k);
 		}
 		pn->legend = q == 0;
 		pn->legend_pos = TL_LEGEND_BELOW;
