@@ -74,6 +74,42 @@ test_sdof(void)
 			}
 		CHECK(unstable == 1, "unstable roots reported: %d", unstable);
 	}
+	/* the other real root, (-C - sqrt(C^2 - 4 M K)) / 2M < 0, is the buckling
+	 * pair's decaying root (tl_damped_partner), with damping and without
+	 * (then the mirror image -sqrt(-K/M) of the growing root) */
+	for (int undamped = 0; undamped <= 1; undamped++) {
+		int partners = 0, growing = -1;
+		double c = undamped ? 0.0 : lin.C[0];
+		double neg = (-c - sqrt(c * c - 4 * lin.M[0] * lin.K[0])) / (2 * lin.M[0]);
+		m.seg[0].c = undamped ? 0.0 : 6.3;
+		CHECK(tl_linear_build(&m, TL_GRAVITY_MODEL, &lin, &err) == TL_OK, "%s", err.text);
+		CHECK(tl_modal_damped(&lin, &w, &d, &err) == TL_OK, "%s", err.text);
+		for (int i = 0; i < d.nmodes; i++)
+			if (d.mode[i].kind == TL_ROOT_UNSTABLE)
+				growing = i;
+		for (int i = 0; i < d.nmodes; i++) {
+			int j = tl_damped_partner(&d, i);
+			if (d.mode[i].kind != TL_ROOT_OVERDAMPED) {
+				CHECK(j == -1, "c = %g: root %d (kind %d) has a partner", c, i, d.mode[i].kind);
+				continue;
+			}
+			partners++;
+			CHECK(j == growing, "c = %g: the decaying root's partner is %d, not the growing %d",
+			      c, j, growing);
+			CHECK_REL("decaying root of the buckling pair", creal(d.mode[i].lambda), neg, 1e-10);
+			if (undamped)
+				CHECK_REL("c = 0: the mirror image of the growing root",
+					  creal(d.mode[i].lambda), -creal(d.mode[growing].lambda), 1e-10);
+		}
+		CHECK(partners == 1, "c = %g: %d decaying roots", c, partners);
+	}
+	/* a stable overdamped pair has no partner: nothing grows */
+	m.seg[0].k = 800;
+	m.seg[0].c = 2 * 2.0 * sqrt(K * M);
+	CHECK(tl_linear_build(&m, TL_GRAVITY_MODEL, &lin, &err) == TL_OK, "%s", err.text);
+	CHECK(tl_modal_damped(&lin, &w, &d, &err) == TL_OK, "%s", err.text);
+	for (int i = 0; i < d.nmodes; i++)
+		CHECK(tl_damped_partner(&d, i) == -1, "overdamped root %d given a partner", i);
 }
 
 /* A four-segment torso-like chain with gravity and non-proportional damping. */

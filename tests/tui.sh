@@ -539,4 +539,43 @@ expect_screen "mechanism" "a zero root is named a mechanism"
 keys q
 expect_screen "rc=0" "quit from the mechanism"
 
+# small screens: labels end in the ellipsis or a short form, never cut
+# mid-word ("2.0 s pe", "back_dept", "rotational stiffnes"); bounds as
+# torsolab-model(5) gives them
+start_pane 80 24
+start_app "-m '$MODEL'"
+expect_screen "jnt segment" "start at 80x24"
+expect_screen "x fwd, z up [m]; 2.0 s/cycle" "80x24: the shape panel's footer in its short form"
+expect_screen "S2.stiffness = " "80x24: the edit line"
+checks=$((checks + 1))
+grep "S2.stiffness = " "$TMPD/screen" | grep -q "0 to 1e9: rot" ||
+	fail "80x24: the edit line's bounds are not '0 to 1e9': $(grep 'S2.stiffness = ' "$TMPD/screen")"
+checks=$((checks + 1))
+grep "S2.stiffness = " "$TMPD/screen" | grep -q "…" ||
+	fail "80x24: the edit line's help does not end in the ellipsis: $(grep 'S2.stiffness = ' "$TMPD/screen")"
+keys q
+expect_screen "rc=0" "quit at 80x24"
+start_pane 160 50
+start_app "-m '$top_srcdir/data/models/seated-torso-estimate.ini'"
+expect_screen "jnt segment" "start at 160x50"
+expect_screen " back_dep… " "160x50: the long column header ends in the ellipsis"
+expect_no_screen "back_dept " "160x50: and is not cut bare"
+keys q
+expect_screen "rc=0" "quit at 160x50"
+
+# no damping and a buckled posture: the growing root's mirror image is the
+# buckling pair's decaying root, not an overdamped vibration (modes says so too)
+sed 's/^\(damping *= *\)[0-9.e+-]*/\10/' "$top_srcdir/data/models/seated-torso.ini" >"$TMPD/c0.ini"
+MIRROR=$("$TORSOLAB" modes --gravity-stiffness on -m "$TMPD/c0.ini" | awk '$2 == "decaying" { printf "%.3g", $3 }')
+checks=$((checks + 1))
+[ -n "$MIRROR" ] || fail "setup: modes names no decaying root of the undamped buckled model"
+start_pane 100 30
+start_app "-m '$TMPD/c0.ini'"
+expect_screen "jnt segment" "start on the undamped model"
+keys g
+expect_screen "the buckling pair's decaying root: $MIRROR Hz" "the mirror root named as the pair's decaying root"
+expect_no_screen "overdamped: $MIRROR" "and not as overdamped"
+keys u q
+expect_screen "rc=0" "quit from the undamped model"
+
 finish

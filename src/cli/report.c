@@ -142,14 +142,21 @@ report_damped(FILE *fp, const tl_model *m, const tl_analysis *a)
 		double share;
 		int big = dominant_dof(&a->lin, md, &share);
 		char num[16];
+		/* a buckling pair's decaying root is no overdamped vibration (modal.h) */
 		fprintf(fp, " %4s  %-12s %9.4f  %6.4f  %9.4f", mode_number(d, i, num),
-			tl_root_kind_name(md->kind), md->fn, md->zeta, md->fd);
+			tl_damped_partner(d, i) >= 0 ? "decaying" : tl_root_kind_name(md->kind),
+			md->fn, md->zeta, md->fd);
 		if (a->match[i] >= 0)
 			fprintf(fp, "  %12.4f  %5.3f", a->und.f[a->match[i]], a->mac[i]);
 		else
 			fprintf(fp, "  %12s  %5s", "-", "-");
 		fprintf(fp, "  %s %.0f%%\n", m->seg[a->lin.joint_of_dof[big]].joint, 100 * share);
-		if (md->kind == TL_ROOT_OVERDAMPED)
+		if (md->kind == TL_ROOT_OVERDAMPED && tl_damped_partner(d, i) >= 0)
+			fprintf(fp, "        (real root lambda = %.4g 1/s: the buckling pair's decaying "
+				    "root, of the unstable root's\n         shape; time constant %.4g s, "
+				    "not an overdamped vibration)\n",
+				creal(md->lambda), -1.0 / creal(md->lambda));
+		else if (md->kind == TL_ROOT_OVERDAMPED)
 			fprintf(fp, "        (real root lambda = %.4g 1/s: decays with time constant "
 				    "%.4g s, no oscillation)\n",
 				creal(md->lambda), -1.0 / creal(md->lambda));

@@ -185,6 +185,27 @@ tl_damped_count_oscillatory(const tl_damped *d)
 }
 
 int
+tl_damped_partner(const tl_damped *d, int i)
+{
+	int best = -1;
+	double best_mac = TL_PARTNER_MAC;
+
+	if (i < 0 || i >= d->nmodes || d->mode[i].kind != TL_ROOT_OVERDAMPED)
+		return -1;
+	for (int j = 0; j < d->nmodes; j++) {
+		double mac;
+		if (d->mode[j].kind != TL_ROOT_UNSTABLE || d->mode[j].complex_pair)
+			continue;
+		mac = tl_mac(d->mode[i].x, d->mode[j].x, d->n);
+		if (mac >= best_mac) {
+			best_mac = mac;
+			best = j;
+		}
+	}
+	return best;
+}
+
+int
 tl_damped_oscillatory_number(const tl_damped *d, int i)
 {
 	int k = 0;

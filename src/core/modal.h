@@ -92,6 +92,19 @@ int tl_damped_count_oscillatory(const tl_damped *d);
  */
 int tl_damped_oscillatory_number(const tl_damped *d, int i);
 
+/*
+ * The unstable root whose decaying partner real root i is, or -1.  A
+ * buckling mode is a pair of real roots, not one: for a single joint,
+ * J lambda^2 + c lambda + (k - m g h) = 0 with k < m g h has
+ * lambda = (-c +- sqrt(c^2 + 4 J (m g h - k))) / 2J, one root growing and
+ * one decaying, of the same shape (and with c = 0 the mirror images
+ * +-sqrt((m g h - k)/J)).  So a negative real root is that pair's decaying
+ * root, not an overdamped vibration, when an unstable real root has its
+ * shape: MAC >= TL_PARTNER_MAC.
+ */
+#define TL_PARTNER_MAC 0.9
+int tl_damped_partner(const tl_damped *d, int i);
+
 /* A short word for a root kind: "oscillatory", "overdamped", "zero", "unstable". */
 const char *tl_root_kind_name(tl_root_kind kind);
 

@@ -157,9 +157,14 @@ build_rows(tui_results *r, const tl_model *m, const tl_analysis *a, const tl_tar
 	}
 	r->nrows = 0;
 	r->noverdamped = 0;
+	r->npartner = 0;
 	for (int i = 0, osc = 0; i < a->dmp.nmodes; i++) {
 		const tl_damped_mode *md = &a->dmp.mode[i];
 		tui_mode_row *row;
+		if (md->kind == TL_ROOT_OVERDAMPED && tl_damped_partner(&a->dmp, i) >= 0) {
+			r->partner_fn[r->npartner++] = md->fn;
+			continue;
+		}
 		if (md->kind == TL_ROOT_OVERDAMPED) {
 			r->overdamped_fn[r->noverdamped++] = md->fn;
 			continue;

@@ -69,6 +69,10 @@ typedef struct tui_results {
 	char pair_change[TL_ERROR_MAX];
 	int noverdamped;            /* real (overdamped) roots, not in the table */
 	double overdamped_fn[TL_MAX_ROOTS];
+	/* real roots that are an unstable pair's decaying root (tl_damped_partner),
+	 * not overdamped vibrations: named so, apart from those */
+	int npartner;
+	double partner_fn[TL_MAX_ROOTS];
 
 	/* the FRF */
 	tl_frf_grid grid;

@@ -174,11 +174,18 @@ tui_view_modes(tui_app *app)
 			tui_putf(r, y, 1, tui_attr(TUI_R_WARN), "stale (last edit failed): %s", res->error);
 		} else if (!res->by_rule) {
 			tui_putf(r, y, 1, tui_attr(TUI_R_WARN), "paired in order: %s", res->pair_note);
-		} else if (res->noverdamped > 0) {
-			x = tui_put(r, y, 1, dim, "overdamped:");
-			for (int i = 0; i < res->noverdamped; i++)
-				x += tui_putf(r, y, 1 + x, dim, " %.3g", res->overdamped_fn[i]);
-			tui_put(r, y, 1 + x, dim, " Hz");
+		} else if (res->noverdamped > 0 || res->npartner > 0) {
+			x = 0;
+			if (res->noverdamped > 0) {
+				x += tui_put(r, y, 1, dim, "overdamped:");
+				for (int i = 0; i < res->noverdamped; i++)
+					x += tui_putf(r, y, 1 + x, dim, " %.3g", res->overdamped_fn[i]);
+				x += tui_put(r, y, 1 + x, dim, " Hz");
+			}
+			/* the buckling pair's other root: it decays, it is no vibration */
+			for (int i = 0; i < res->npartner; i++)
+				x += tui_putf(r, y, 1 + x, dim, "%sthe buckling pair's decaying root: %.3g Hz",
+					      x ? "; " : "", res->partner_fn[i]);
 		} else if (!app->have_targets) {
 			tui_put(r, y, 1, dim, tui_course_active(app) ? "no targets in this lesson"
 								     : "no targets file named by the model");

@@ -76,6 +76,30 @@ choose_widths(const tui_app *app, int total, widths *w)
 	return shown;
 }
 
+/* A bound in the man page's spelling: %g without the exponent's sign and zeros (1e+09 -> 1e9). */
+static void
+bound_text(double v, char out[32])
+{
+	char buf[24], *e;   /* %g of a double: 13 characters at most */
+
+	snprintf(buf, sizeof buf, "%g", v);
+	e = strchr(buf, 'e');
+	if (e == NULL) {
+		snprintf(out, 32, "%s", buf);
+		return;
+	}
+	{
+		const char *d = e + 1;
+		int neg = *d == '-';
+		if (*d == '+' || *d == '-')
+			d++;
+		while (*d == '0' && d[1] != '\0')
+			d++;
+		*e = '\0';
+		snprintf(out, 32, "%se%s%s", buf, neg ? "-" : "", d);
+	}
+}
+
 /* The edit line: the selected parameter, or the value being typed. */
 static void
 edit_line(tui_app *app, const tui_rect *r, int row)
@@ -135,8 +159,16 @@ edit_line(tui_app *app, const tui_rect *r, int row)
 			x += tui_put(r, row, x, tui_attr(allows ? TUI_R_GOOD : TUI_R_DIM),
 				     allows ? " [task: yours]" : " [task: keep]");
 	}
-	x += tui_putf(r, row, x, dim, "  %s%g..%g: %s", (p->flags & TL_PF_MIN_OPEN) ? ">" : "",
-		      p->min, p->max, p->help);
+	{
+		/* the bounds as torsolab-model(5) writes them ("0 to 1e9"), then the
+		 * help, cut with the ellipsis where the line ends */
+		char lo[32], hi[32], text[TL_ERROR_MAX];
+		bound_text(p->min, lo);
+		bound_text(p->max, hi);
+		snprintf(text, sizeof text, "%s%s to %s: %s", (p->flags & TL_PF_MIN_OPEN) ? ">" : "",
+			 lo, hi, p->help);
+		tui_put_cut(r, row, x + 2, dim, text, r->w - x - 2, tui_sym(app, TUI_SYM_MORE));
+	}
 }
 
 void
@@ -166,7 +198,14 @@ tui_view_params(tui_app *app)
 	x += tui_putf(r, 0, x, head, "%-*.*s", w.seg, w.seg, "segment");
 	for (int c = 0; c < app->ncols_shown; c++) {
 		int cw = column_width(&app->cols[c], &w);
-		x += tui_putf(r, 0, x, head, " %*.*s", cw, cw, app->cols[c].sym);
+		/* a header longer than its values ("back_depth") ends in the ellipsis, not cut */
+		int hw = tui_cells(app->cols[c].sym);
+		if (hw <= cw)
+			x += tui_putf(r, 0, x, head, " %*s", cw, app->cols[c].sym);
+		else {
+			tui_put_cut(r, 0, x + 1, head, app->cols[c].sym, cw, tui_sym(app, TUI_SYM_MORE));
+			x += 1 + cw;
+		}
 	}
 
 	for (int i = 0; i < nrows && app->params_top + i < m->nseg; i++) {

@@ -350,12 +350,21 @@ tui_view_shape(tui_app *app)
 		return;
 	}
 	blit(p->cv_shape, r->y + 1, r->x + 1);
-	if (unstable)
-		tui_put(r, r->h - 1, 1, tui_attr(TUI_R_DIM),
-			"x forward, z up [m]; not a vibration");
-	else
-		tui_putf(r, r->h - 1, 1, tui_attr(TUI_R_DIM), "x forward, z up [m]; %.1f s per cycle",
+	{
+		/* the short form where the panel is narrow (80 columns), then cut
+		 * with the ellipsis rather than mid-word */
+		char line[96];
+		int room = r->w - 2;
+		snprintf(line, sizeof line, unstable ? "x forward, z up [m]; not a vibration"
+						     : "x forward, z up [m]; %.1f s per cycle",
 			 TUI_SHAPE_PERIOD);
+		if (tui_cells(line) > room)
+			snprintf(line, sizeof line, unstable ? "x fwd, z up [m]; no vibration"
+							     : "x fwd, z up [m]; %.1f s/cycle",
+				 TUI_SHAPE_PERIOD);
+		tui_put_cut(r, r->h - 1, 1, tui_attr(TUI_R_DIM), line, room,
+			    tui_sym(app, TUI_SYM_MORE));
+	}
 }
 
 /* ---- any figure ------------------------------------------------------------------- */
