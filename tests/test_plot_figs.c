@@ -243,6 +243,27 @@ test_frf(void)
 			jump = fmax(jump, fabs(s->y[i] - s->y[i - 1]));
 		CHECK(jump < 180, "phase unwrapped (largest step %.1f deg)", jump);
 	}
+	/* titles name both ends of each ratio ("a_z / a_z" read as a number over
+	 * itself); the size it is laid out for goes with it (plot -o and G alike) */
+	CHECK(strcmp(fig->panel[0].title, "apparent mass: seat F_z / seat a_z") == 0 &&
+	      strcmp(fig->panel[2].title, "transmissibility: point a_z / seat a_z") == 0,
+	      "titles: '%s', '%s'", fig->panel[0].title, fig->panel[2].title);
+	CHECK(fig->px_width == 1200 && fig->px_height == 1000, "with phases 1200x1000 (%dx%d)",
+	      fig->px_width, fig->px_height);
+	tl_figure_free(fig);
+	o.npoints = 1;
+	o.phase = 0;
+	CHECK(tl_linfig_frf(&an, "model", &o, &fig, &err) == TL_OK, "FRF figure: %s", err.text);
+	if (fig == NULL)
+		return;
+	{
+		char want[96];
+		snprintf(want, sizeof want, "transmissibility: %s a_x / seat a_z", an.lin.point[pts[0]].name);
+		CHECK(strcmp(fig->panel[2].title, want) == 0, "one point: '%s', not '%s'",
+		      fig->panel[2].title, want);
+	}
+	CHECK(fig->px_width == 900 && fig->px_height == 900, "900x900 (%dx%d)", fig->px_width,
+	      fig->px_height);
 	tl_figure_free(fig);
 }
 
