@@ -7,6 +7,7 @@
  * units once; the CSV reader and the stick-figure animation.
  */
 #include "config.h"
+#include "plot/frontfig.h"
 #include "plot/impactfig.h"
 #include "plot/linfig.h"
 #include "plot/sweepfig.h"
@@ -265,6 +266,58 @@ test_frf(void)
 	CHECK(fig->px_width == 900 && fig->px_height == 900, "900x900 (%dx%d)", fig->px_width,
 	      fig->px_height);
 	tl_figure_free(fig);
+}
+
+/*
+ * The Pareto front's figure: a front point at (0, 0) and the reference
+ * model's at (4.396 %, 0.046) (identify --front on the shipped model) are
+ * inside the frame, not on its corner or edge, and the legend is under the
+ * figure, off the data.
+ */
+static void
+test_front(void)
+{
+	static tl_id_front fr;
+	tl_figure *fig;
+	tl_error err;
+	tl_canvas *c = tl_canvas_alloc(70, 22);
+	tl_canvas_area a;
+
+	memset(&fr, 0, sizeof fr);
+	fr.npoints = 1;
+	fr.pt[0].err_f = 0;
+	fr.pt[0].err_zeta = 0;
+	fig = tl_fig_front(&fr, "front", 0.04396, 0.046, "reference model", &err);
+	CHECK(fig != NULL, "front figure: %s", err.text);
+	if (fig == NULL)
+		return;
+	{
+		const tl_panel *p = &fig->panel[0];
+		double sx = 4.396, sy = 0.046;
+		CHECK(p->x.fixed && p->y.fixed, "front: the axes are fixed");
+		CHECK(p->x.min <= -0.05 * sx && p->x.max >= 4.396 + 0.05 * sx,
+		      "front: x %g to %g leaves room around 0 and 4.396 %%", p->x.min, p->x.max);
+		CHECK(p->y.min <= -0.05 * sy && p->y.max >= 0.046 + 0.05 * sy,
+		      "front: y %g to %g leaves room around 0 and 0.046", p->y.min, p->y.max);
+		CHECK(p->legend && p->legend_pos == TL_LEGEND_BELOW, "front: the legend under the figure");
+	}
+	CHECK(tl_canvas_draw(c, fig, 0, TL_TEXT_ASCII, &err) == TL_OK, "front drawn: %s", err.text);
+	CHECK(tl_canvas_area_of(c, 0, &a) == 0, "front: a plot area");
+	{
+		int col, row;
+		CHECK(tl_canvas_map(c, 0, 0.0, 0.0, &col, &row) == 0 && col > a.col &&
+		      row < a.row + a.height - 1,
+		      "front: (0, 0) at cell %d,%d is on the frame (area from %d, rows %d-%d)", col, row,
+		      a.col, a.row, a.row + a.height - 1);
+	}
+	tl_figure_free(fig);
+	/* one point and no reference: a span of nothing still gets room */
+	fig = tl_fig_front(&fr, "front", NAN, NAN, "", &err);
+	CHECK(fig != NULL && fig->panel[0].x.min < 0 && fig->panel[0].x.max > 0 &&
+	      fig->panel[0].y.min < 0 && fig->panel[0].y.max > 0,
+	      "front: a lone point at 0 is inside the frame");
+	tl_figure_free(fig);
+	tl_canvas_free(c);
 }
 
 #define NT 301
@@ -858,5 +911,6 @@ main(void)
 	test_sweep_scatter();
 	test_sweep_tornado();
 	test_sweep_map();
+	test_front();
 	return check_done("test_plot_figs");
 }
