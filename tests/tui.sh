@@ -506,6 +506,22 @@ keys u
 expect_no_screen "no steady-state response" "gravity stiffness undone: the FRF is back"
 keys q
 expect_screen "rc=0" "quit after the buckling view"
+# G on a buckled posture: the mode shapes go to gnuplot, no FRF figure, and
+# the status line says why when the file is written
+mkdir -p "$TMPD/gbuck"
+start_pane 160 30 DISPLAY= "TORSOLAB_GNUPLOT='$TMPD/gnuplot-keep'"
+keys "cd '$TMPD/gbuck'" Enter
+start_app -m "'$SHIPPED'"
+expect_screen "gravity stiffness off" "start for G on a buckled posture"
+keys g
+expect_screen "no steady-state response: the posture buckles" "g: the posture buckles"
+keys G
+expect_screen "no FRF figure: no steady-state response" "G says why there is no FRF figure"
+checks=$((checks + 1))
+[ -s "$TMPD/gbuck/torsolab-modes.png" ] && [ ! -e "$TMPD/gbuck/torsolab-frf.png" ] ||
+	fail "G on a buckled posture: $(ls "$TMPD/gbuck" | tr '\n' ' '), not the mode shapes alone"
+keys u q
+expect_screen "rc=0" "quit after G on a buckled posture"
 
 # a pauses the mode shape's animation and says so; a again resumes it
 start_pane 100 32

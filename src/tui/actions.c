@@ -363,9 +363,12 @@ tui_act_gnuplot(tui_app *app, int key)
 		tui_app_message(app, TUI_R_ERROR, "mode-shape figure: %s", err.text);
 		return TUI_REDRAW;
 	}
-	tui_figjob_send(app, fig, "modes");
-	if (st != TL_OK)
-		tui_app_message(app, TUI_R_WARN, "no FRF figure: %s", ferr.text);
+	{
+		char note[TL_ERROR_MAX + 16] = "";
+		if (st != TL_OK)
+			snprintf(note, sizeof note, "no FRF figure: %s", ferr.text);
+		tui_figjob_send_note(app, fig, "modes", st != TL_OK ? note : NULL);
+	}
 	return TUI_REDRAW;
 }
 

@@ -23,6 +23,7 @@ struct tui_figjobs {
 		int window;
 		char stem[64];
 		char dest[TL_PATH_MAX];
+		char note[TL_ERROR_MAX];   /* said with its end ("" for none) */
 	} j[TUI_MAX_FIGJOBS];
 };
 
@@ -116,6 +117,12 @@ release(struct tui_figjobs *J, int k)
 void
 tui_figjob_send(tui_app *app, tl_figure *fig, const char *stem)
 {
+	tui_figjob_send_note(app, fig, stem, NULL);
+}
+
+void
+tui_figjob_send_note(tui_app *app, tl_figure *fig, const char *stem, const char *note)
+{
 	struct tui_figjobs *J = jobs_of(app);
 	const char *disp = getenv("DISPLAY");
 	int window = disp && disp[0], k;
@@ -136,6 +143,7 @@ tui_figjob_send(tui_app *app, tl_figure *fig, const char *stem)
 	}
 	J->j[k].fig = fig;
 	snprintf(J->j[k].stem, sizeof J->j[k].stem, "%s", stem);
+	snprintf(J->j[k].note, sizeof J->j[k].note, "%s", note ? note : "");
 	if (start(app, k, window, &err) != TL_OK && window) {
 		/* no display after all: a file */
 		window = 0;
@@ -169,14 +177,17 @@ tui_figjob_poll(tui_app *app)
 		if (tl_gp_finish(J->j[k].job, &err) == TL_OK) {
 			J->j[k].job = NULL;
 			if (J->j[k].window) {
-				tui_app_message(app, TUI_R_PLAIN, "gnuplot window closed");
+				tui_app_message(app, TUI_R_PLAIN, "gnuplot window closed%s%s",
+						J->j[k].note[0] ? "; " : "", J->j[k].note);
 			} else {
 				/* several finished in this turn: name them all */
 				size_t n = strlen(written);
 				snprintf(written + n, sizeof written - n, "%s%s", n ? ", " : "",
 					 J->j[k].dest);
-				tui_app_message(app, TUI_R_GOOD, "figure%s written: %s",
-						strchr(written, ',') ? "s" : "", written);
+				tui_app_message(app, J->j[k].note[0] ? TUI_R_WARN : TUI_R_GOOD,
+						"figure%s written: %s%s%s",
+						strchr(written, ',') ? "s" : "", written,
+						J->j[k].note[0] ? "; " : "", J->j[k].note);
 			}
 			release(J, k);
 			continue;

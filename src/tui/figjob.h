@@ -25,6 +25,10 @@ struct tui_app;
 /* Send fig (taken over: freed when the job ends) under the file stem `stem`. */
 void tui_figjob_send(struct tui_app *app, tl_figure *fig, const char *stem);
 
+/* The same, with a note said beside the file's path when the job ends (NULL: none). */
+void tui_figjob_send_note(struct tui_app *app, tl_figure *fig, const char *stem,
+			  const char *note);
+
 /* Poll the running jobs; returns TUI_REDRAW when one ended (its message set). */
 unsigned tui_figjob_poll(struct tui_app *app);
 
