@@ -76,6 +76,21 @@ keys m
 expect_screen "modes, exact at 101 values" "m: the modal sweep"
 expect_screen "natural frequency f_n" "the modal sweep's frequency panel"
 expect_screen "damping ratio" "the modal sweep's damping panel"
+# every mode's legend sample differs from the others' and from the targets' line
+# (NO_COLOR or not, the curves must tell apart by their style alone)
+expect_screen " mode 1 " "the modal sweep's legend"
+checks=$((checks + 1))
+legend=$(grep " mode 1 " "$TMPD/screen" | tail -n 1)
+samples=$(printf '%s\n' "$legend" | sed 's/  */ /g' | tr ' ' '\n' |
+	awk '/^mode$/ { getline n; print prev } { prev = $0 }')
+n_all=$(printf '%s\n' "$samples" | grep -c .)
+n_distinct=$(printf '%s\n' "$samples" | sort -u | grep -c .)
+[ "$n_all" -ge 2 ] && [ "$n_all" -eq "$n_distinct" ] ||
+	fail "the modal sweep's legend repeats a sample: $legend"
+checks=$((checks + 1))
+# the light triple and quadruple dashes (U+2504-U+250B) all read as the targets' line
+printf '%s\n' "$samples" | LC_ALL=C grep -q "$(printf '\342\224')[$(printf '\204-\213')]" &&
+	fail "a mode's legend sample looks like the targets' line: $legend"
 keys m
 expect_screen "page 1/10" "m again: the impact"
 
