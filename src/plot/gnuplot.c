@@ -462,8 +462,12 @@ write_plot(tl_strbuf *b, const tl_panel *p, const int *base, const int *empty, i
 		if (s->mark > 0 && s->style == TL_STYLE_LINES)
 			with = "linespoints";
 		tl_strbuf_addf(b, "using 1:2 with %s ls %d dt %d ", with, ls, (s->dash & 3) + 1);
-		if (s->mark > 0 && s->style == TL_STYLE_LINES)
-			tl_strbuf_addf(b, "pt %d pi -40 ", 5 + s->mark);
+		if (s->mark > 0 && s->style == TL_STYLE_LINES) {
+			/* gnuplot's point types nearest the text glyphs "ox+#@%": open
+			 * circle, cross, plus, open square, filled circle, open diamond */
+			static const int pt[TL_FIG_NMARKS] = { 6, 2, 1, 4, 7, 12 };
+			tl_strbuf_addf(b, "pt %d pi -40 ", pt[(s->mark - 1) % TL_FIG_NMARKS]);
+		}
 		/* over a map, points are rings: the map's colour shows inside them */
 		if (p->zmap && s->style != TL_STYLE_LINES)
 			tl_strbuf_addf(b, "pt 6 ps 2.5 lw 2.5 ");
