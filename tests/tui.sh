@@ -424,6 +424,24 @@ if command -v gnuplot >/dev/null 2>&1; then
 	done
 	expect_screen "written: " "the status line names the files written" 20
 	expect_screen "$TMPD/torsolab-" "with their paths"
+	# G draws at the sizes `torsolab plot` lays its figures out for (the
+	# figure carries them): 900x600 crammed the FRF's ticks and cut the modes'
+	png_size() {  # WIDTHxHEIGHT from the IHDR chunk
+		od -An -tu1 -j16 -N8 "$1" |
+			awk '{ printf "%dx%d", (($1 * 256 + $2) * 256 + $3) * 256 + $4, (($5 * 256 + $6) * 256 + $7) * 256 + $8 }'
+	}
+	for f in frf modes; do
+		"$TORSOLAB" plot $f -m "$MODEL" -o "$TMPD/cli-$f.png"
+		checks=$((checks + 1))
+		[ "$(png_size "$TMPD/torsolab-$f.png")" = "$(png_size "$TMPD/cli-$f.png")" ] ||
+			fail "G's $f figure is $(png_size "$TMPD/torsolab-$f.png"), plot $f's $(png_size "$TMPD/cli-$f.png")"
+	done
+	# 900x900 for the three stacked FRF panels, 300 px a mode shape side by side
+	NOSC=$("$TORSOLAB" modes --csv -m "$MODEL" | awk 'END { print NR - 1 }')
+	checks=$((checks + 1))
+	[ "$(png_size "$TMPD/cli-frf.png")" = 900x900 ] &&
+		[ "$(png_size "$TMPD/cli-modes.png" | cut -dx -f1)" = $((NOSC * 300)) ] ||
+		fail "plot frf and modes are $(png_size "$TMPD/cli-frf.png") and $(png_size "$TMPD/cli-modes.png"), not 900x900 and $((NOSC * 300)) wide"
 	keys G
 	checks=$((checks + 1))
 	wait_file "$TMPD/torsolab-modes-2.png" 20 || fail "a second G did not write torsolab-modes-2.png"
@@ -472,8 +490,38 @@ expect_screen "! buckles       $WEAK k<mgh" "a buckling row naming $WEAK, not a 
 keys N
 expect_screen "buckling: grows as e^" "its shape panel says it grows, not vibrates"
 expect_screen "not a vibration" "and does not animate it as a cycle"
-keys u q
+# a buckled posture has no steady state: the FRF panel says so in place of a
+# curve, with the growth rate `frf` refuses with (both from tl_analysis_steady)
+BUCKLE=$("$TORSOLAB" frf --gravity-stiffness on -m "$SHIPPED" 2>&1 | sed 's/^torsolab: //')
+checks=$((checks + 1))
+case $BUCKLE in
+"no steady-state response: the posture buckles (undamped mode "*" grows at "*" 1/s)") ;;
+*) fail "setup: frf --gravity-stiffness on gave '$BUCKLE'" ;;
+esac
+expect_screen "no steady-state response: the posture buckles" "the FRF panel refuses a buckled posture"
+checks=$((checks + 1))
+screen | tr -s ' \n' '  ' | grep -qF "$BUCKLE" ||
+	fail "the FRF panel does not give frf's reason '$BUCKLE'"
+keys u
+expect_no_screen "no steady-state response" "gravity stiffness undone: the FRF is back"
+keys q
 expect_screen "rc=0" "quit after the buckling view"
+# G on a buckled posture: the mode shapes go to gnuplot, no FRF figure, and
+# the status line says why when the file is written
+mkdir -p "$TMPD/gbuck"
+start_pane 160 30 DISPLAY= "TORSOLAB_GNUPLOT='$TMPD/gnuplot-keep'"
+keys "cd '$TMPD/gbuck'" Enter
+start_app -m "'$SHIPPED'"
+expect_screen "gravity stiffness off" "start for G on a buckled posture"
+keys g
+expect_screen "no steady-state response: the posture buckles" "g: the posture buckles"
+keys G
+expect_screen "no FRF figure: no steady-state response" "G says why there is no FRF figure"
+checks=$((checks + 1))
+[ -s "$TMPD/gbuck/torsolab-modes.png" ] && [ ! -e "$TMPD/gbuck/torsolab-frf.png" ] ||
+	fail "G on a buckled posture: $(ls "$TMPD/gbuck" | tr '\n' ' '), not the mode shapes alone"
+keys u q
+expect_screen "rc=0" "quit after G on a buckled posture"
 
 # a pauses the mode shape's animation and says so; a again resumes it
 start_pane 100 32
@@ -506,5 +554,44 @@ start_app -m "$TMPD/mech.ini"
 expect_screen "mechanism" "a zero root is named a mechanism"
 keys q
 expect_screen "rc=0" "quit from the mechanism"
+
+# small screens: labels end in the ellipsis or a short form, never cut
+# mid-word ("2.0 s pe", "back_dept", "rotational stiffnes"); bounds as
+# torsolab-model(5) gives them
+start_pane 80 24
+start_app "-m '$MODEL'"
+expect_screen "jnt segment" "start at 80x24"
+expect_screen "x fwd, z up [m]; 2.0 s/cycle" "80x24: the shape panel's footer in its short form"
+expect_screen "S2.stiffness = " "80x24: the edit line"
+checks=$((checks + 1))
+grep "S2.stiffness = " "$TMPD/screen" | grep -q "0 to 1e9: rot" ||
+	fail "80x24: the edit line's bounds are not '0 to 1e9': $(grep 'S2.stiffness = ' "$TMPD/screen")"
+checks=$((checks + 1))
+grep "S2.stiffness = " "$TMPD/screen" | grep -q "…" ||
+	fail "80x24: the edit line's help does not end in the ellipsis: $(grep 'S2.stiffness = ' "$TMPD/screen")"
+keys q
+expect_screen "rc=0" "quit at 80x24"
+start_pane 160 50
+start_app "-m '$top_srcdir/data/models/seated-torso-estimate.ini'"
+expect_screen "jnt segment" "start at 160x50"
+expect_screen " back_dep… " "160x50: the long column header ends in the ellipsis"
+expect_no_screen "back_dept " "160x50: and is not cut bare"
+keys q
+expect_screen "rc=0" "quit at 160x50"
+
+# no damping and a buckled posture: the growing root's mirror image is the
+# buckling pair's decaying root, not an overdamped vibration (modes says so too)
+sed 's/^\(damping *= *\)[0-9.e+-]*/\10/' "$top_srcdir/data/models/seated-torso.ini" >"$TMPD/c0.ini"
+MIRROR=$("$TORSOLAB" modes --gravity-stiffness on -m "$TMPD/c0.ini" | awk '$2 == "decaying" { printf "%.3g", $3 }')
+checks=$((checks + 1))
+[ -n "$MIRROR" ] || fail "setup: modes names no decaying root of the undamped buckled model"
+start_pane 100 30
+start_app "-m '$TMPD/c0.ini'"
+expect_screen "jnt segment" "start on the undamped model"
+keys g
+expect_screen "the buckling pair's decaying root: $MIRROR Hz" "the mirror root named as the pair's decaying root"
+expect_no_screen "overdamped: $MIRROR" "and not as overdamped"
+keys u q
+expect_screen "rc=0" "quit from the undamped model"
 
 finish

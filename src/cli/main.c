@@ -41,7 +41,9 @@ const cli_command cli_commands[] = {
 	  "      --step DF        frequency step, Hz (default 0.05)\n"
 	  "      --points P,...   joints or segment names (their CG) to report\n"
 	  "                       (default: every joint above the base and the top segment's CG)\n"
-	  "      --gravity-stiffness on|off, --lock J,..., --unlock J,...  as for modes\n" },
+	  "      --gravity-stiffness on|off, --lock J,..., --unlock J,...  as for modes\n"
+	  "  A model with a growing root (a buckled posture) has no steady-state response:\n"
+	  "  frf names the root and exits 1.\n" },
 	{ "lesson", cmd_lesson,
 	  "lesson [N|NAME [--solutions | --eval EXPR [--after K]]] | --check [LESSON...] | --functions",
 	  "list the lessons, show one with its numbers filled in, or check them all",
@@ -72,7 +74,8 @@ const cli_command cli_commands[] = {
 	  "      --script DIR     write the gnuplot script and data into DIR and print their paths\n"
 	  "                       (rendered too with -o or --window)\n"
 	  "      --force          let -o and --script replace existing files\n"
-	  "      --size WxH       gnuplot figure size in pixels\n"
+	  "      --size WxH       gnuplot figure size in pixels (default: the figure's own,\n"
+	  "                       frf 900x900, modes 300 px a mode)\n"
 	  "      --animate        modes: the shapes oscillating; impact: the stick figure\n"
 	  "      --frames N       frames per cycle of a mode animation (default 24)\n"
 	  "  modes:  --mode N,... oscillatory modes to draw (numbers of 'modes --csv'; default all)\n"

@@ -219,7 +219,10 @@ key_position(tl_legend_pos pos)
 	case TL_LEGEND_TOP_LEFT: return "top left";
 	case TL_LEGEND_BOTTOM_RIGHT: return "bottom right";
 	case TL_LEGEND_BOTTOM_LEFT: return "bottom left";
-	case TL_LEGEND_BELOW: return "at screen 0.5, screen 0.01 center bottom horizontal";
+	/* a row: each sample before its name and a gap after it (width), so a
+	 * sample reads as its own name's, not as the next one's */
+	case TL_LEGEND_BELOW:
+		return "at screen 0.5, screen 0.005 center bottom horizontal reverse Left width 3";
 	}
 	return "top right";
 }
@@ -455,7 +458,16 @@ write_plot(tl_strbuf *b, const tl_panel *p, const int *base, const int *empty, i
 			tl_strbuf_addf(b, "'%s.dat' index (%d + tl_frame) ", name, base[k]);
 		else
 			tl_strbuf_addf(b, "'%s.dat' index %d ", name, base[k]);
+		/* a mark (a fifth series and on): points along the line, as the text plot */
+		if (s->mark > 0 && s->style == TL_STYLE_LINES)
+			with = "linespoints";
 		tl_strbuf_addf(b, "using 1:2 with %s ls %d dt %d ", with, ls, (s->dash & 3) + 1);
+		if (s->mark > 0 && s->style == TL_STYLE_LINES) {
+			/* gnuplot's point types nearest the text glyphs "ox+#@%": open
+			 * circle, cross, plus, open square, filled circle, open diamond */
+			static const int pt[TL_FIG_NMARKS] = { 6, 2, 1, 4, 7, 12 };
+			tl_strbuf_addf(b, "pt %d pi -40 ", pt[(s->mark - 1) % TL_FIG_NMARKS]);
+		}
 		/* over a map, points are rings: the map's colour shows inside them */
 		if (p->zmap && s->style != TL_STYLE_LINES)
 			tl_strbuf_addf(b, "pt 6 ps 2.5 lw 2.5 ");
@@ -543,6 +555,13 @@ choose_layout(const tl_figure *fig, int *rows, int *cols)
 		*rows = n <= 4 ? 2 : n <= 6 ? 2 : n <= 9 ? 3 : 4;
 		*cols = (n + *rows - 1) / *rows;
 	}
+}
+
+void
+tl_gp_size(const tl_figure *fig, int *width, int *height)
+{
+	*width = fig != NULL && fig->px_width > 0 ? fig->px_width : TL_GP_DEFAULT_WIDTH;
+	*height = fig != NULL && fig->px_height > 0 ? fig->px_height : TL_GP_DEFAULT_HEIGHT;
 }
 
 int

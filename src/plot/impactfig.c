@@ -148,7 +148,7 @@ tl_impact_figure(const tl_history *runs, int nruns, const tl_hist_channel *panel
 				goto fail;
 			}
 			s->color = r;
-			s->dash = r % 4;
+			tl_series_nth_style(s, r);
 			any = 1;
 		}
 		if (!any) {
@@ -161,6 +161,9 @@ tl_impact_figure(const tl_history *runs, int nruns, const tl_hist_channel *panel
 	}
 	free(tx);
 	free(yv);
+	/* more than three channels: two columns; else a row of 280 px each */
+	fig->px_width = fig->npanels > 3 ? 1300 : 900;
+	fig->px_height = fig->npanels > 3 ? 760 : 280 * fig->npanels + 60;
 	*out = fig;
 	return TL_OK;
 fail:

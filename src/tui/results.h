@@ -69,6 +69,10 @@ typedef struct tui_results {
 	char pair_change[TL_ERROR_MAX];
 	int noverdamped;            /* real (overdamped) roots, not in the table */
 	double overdamped_fn[TL_MAX_ROOTS];
+	/* real roots that are an unstable pair's decaying root (tl_damped_partner),
+	 * not overdamped vibrations: named so, apart from those */
+	int npartner;
+	double partner_fn[TL_MAX_ROOTS];
 
 	/* the FRF */
 	tl_frf_grid grid;
@@ -76,6 +80,9 @@ typedef struct tui_results {
 	tui_channel channel;
 	tl_excitation exc;
 	int frf_valid;
+	/* why there is no FRF although the analysis succeeded ("" otherwise):
+	 * a growing root leaves no steady state (tl_analysis_steady) */
+	char frf_why[TL_ERROR_MAX];
 	double f[TUI_FRF_MAX_POINTS];
 	double mag[TUI_FRF_MAX_POINTS];
 	double complex h[TUI_FRF_MAX_POINTS];

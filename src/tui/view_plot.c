@@ -234,7 +234,9 @@ tui_view_frf(tui_app *app)
 	if (p->ntargets > 0)
 		tui_put(r, 0, 2 + x, tui_attr(TUI_R_MARKER), "| targets");
 	if (!app->res.frf_valid) {
-		tui_put(r, 1, 1, tui_attr(TUI_R_ERROR), app->res.error);
+		/* wrapped: the panel is narrow at 80 columns and the reason is the whole content */
+		tui_wrap(app->res.frf_why[0] ? app->res.frf_why : app->res.error, r->w - 2, r, 1, 1,
+			 tui_attr(TUI_R_ERROR));
 		return;
 	}
 	p->cv_frf = canvas_sized(p->cv_frf, r->w, r->h - 1);
@@ -348,12 +350,21 @@ tui_view_shape(tui_app *app)
 		return;
 	}
 	blit(p->cv_shape, r->y + 1, r->x + 1);
-	if (unstable)
-		tui_put(r, r->h - 1, 1, tui_attr(TUI_R_DIM),
-			"x forward, z up [m]; not a vibration");
-	else
-		tui_putf(r, r->h - 1, 1, tui_attr(TUI_R_DIM), "x forward, z up [m]; %.1f s per cycle",
+	{
+		/* the short form where the panel is narrow (80 columns), then cut
+		 * with the ellipsis rather than mid-word */
+		char line[96];
+		int room = r->w - 2;
+		snprintf(line, sizeof line, unstable ? "x forward, z up [m]; not a vibration"
+						     : "x forward, z up [m]; %.1f s per cycle",
 			 TUI_SHAPE_PERIOD);
+		if (tui_cells(line) > room)
+			snprintf(line, sizeof line, unstable ? "x fwd, z up [m]; no vibration"
+							     : "x fwd, z up [m]; %.1f s/cycle",
+				 TUI_SHAPE_PERIOD);
+		tui_put_cut(r, r->h - 1, 1, tui_attr(TUI_R_DIM), line, room,
+			    tui_sym(app, TUI_SYM_MORE));
+	}
 }
 
 /* ---- any figure ------------------------------------------------------------------- */
