@@ -68,9 +68,9 @@ read_units(const tl_study_file *f, tl_sweep_table *t)
 		const char *nm = t->name[c], *u = "", *dot = strchr(nm, '.');
 		size_t ulen = 0;
 		char want[TL_FIG_TEXT_MAX + 16];
+		char line[TL_FIG_TEXT_MAX * 4];   /* u may point into it: it outlives the block */
 		if (c >= 1 && c <= t->nvars) {
 			const char *h, *fr;
-			char line[TL_FIG_TEXT_MAX * 4];
 			snprintf(want, sizeof want, "# value %s: ", nm);
 			h = tl_study_file_header(f, want);
 			if (h && tl_study_value_is_log(h)) {
