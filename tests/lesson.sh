@@ -447,7 +447,9 @@ done
 for f in "$top_srcdir"/lessons/[0-9]*.txt; do
 	run lesson "$f" --solutions
 	checks=$((checks + 1))
-	long=$(awk 'length($0) > 78 { print length($0) ": " $0 }' "$TMPD/out" | head -3)
+	# (not the File: and Model: lines: they print a path, as long as the checkout's)
+	long=$(awk '!/^(File|Model): / && length($0) > 78 { print length($0) ": " $0 }' \
+		"$TMPD/out" | head -3)
 	[ -z "$long" ] || fail "$(basename "$f"): lines over 78 characters: $long"
 done
 
