@@ -168,6 +168,24 @@ open_model(tui_app *app, const char *name)
 
 /* ---- typing ------------------------------------------------------------------------ */
 
+/*
+ * The typed number of a value's entry: 1 with *v; 0 when there is none to
+ * take -- an empty entry closes the line, a non-number says so under it.
+ */
+static int
+entry_number(tui_input *in, const char *text, double *v)
+{
+	if (text[0] == '\0') {
+		in->active = 0;
+		return 0;
+	}
+	if (tl_parse_real(text, v) != 0) {
+		snprintf(in->error, sizeof in->error, "'%.40s' is not a number", text);
+		return 0;
+	}
+	return 1;
+}
+
 unsigned
 tui_act_in_accept(tui_app *app, int key)
 {
@@ -192,14 +210,8 @@ tui_act_in_accept(tui_app *app, int key)
 		double v, before = tui_column_value(col, &app->model.seg[app->row]);
 		char what[TUI_WHAT_MAX];
 		tl_error err;
-		if (text[0] == '\0') {
-			in->active = 0;
+		if (!entry_number(in, text, &v))
 			return TUI_REDRAW;
-		}
-		if (tl_parse_real(text, &v) != 0) {
-			snprintf(in->error, sizeof in->error, "'%.40s' is not a number", text);
-			return TUI_REDRAW;
-		}
 		if (tui_edit_set(&app->model, app->row, col, v, &err) != TL_OK) {
 			snprintf(in->error, sizeof in->error, "%s", err.text);
 			return TUI_REDRAW;
@@ -212,14 +224,8 @@ tui_act_in_accept(tui_app *app, int key)
 		double v, before = app->model.gravity;
 		char what[TUI_WHAT_MAX];
 		tl_error err;
-		if (text[0] == '\0') {
-			in->active = 0;
+		if (!entry_number(in, text, &v))
 			return TUI_REDRAW;
-		}
-		if (tl_parse_real(text, &v) != 0) {
-			snprintf(in->error, sizeof in->error, "'%.40s' is not a number", text);
-			return TUI_REDRAW;
-		}
 		if (tui_edit_gravity_value(&app->model, v, &err) != TL_OK) {
 			snprintf(in->error, sizeof in->error, "%s", err.text);
 			return TUI_REDRAW;
