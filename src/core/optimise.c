@@ -56,23 +56,17 @@ typedef struct opt_state {
 } opt_state;
 
 
-/* Value i at unit coordinate u (0..1) and back: linear, or log for a log scale. */
+/* Value i at unit coordinate u (0..1) and back, on its scale (ranges.h). */
 static double
 unit_value(const tl_opt_problem *p, int i, double u)
 {
-	if (u >= 1)
-		return p->hi[i];
-	if (p->scale[i] == TL_SCALE_LOG)
-		return tl_scale_at(TL_SCALE_LOG, p->lo[i], p->hi[i], u);
-	return p->lo[i] + u * (p->hi[i] - p->lo[i]);
+	return tl_scale_at(p->scale[i], p->lo[i], p->hi[i], u);
 }
 
 static double
 value_unit(const tl_opt_problem *p, int i, double x)
 {
-	if (p->scale[i] == TL_SCALE_LOG)
-		return tl_scale_unit(TL_SCALE_LOG, p->lo[i], p->hi[i], x);
-	return (x - p->lo[i]) / (p->hi[i] - p->lo[i]);
+	return tl_scale_unit(p->scale[i], p->lo[i], p->hi[i], x);
 }
 
 static void

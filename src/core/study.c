@@ -315,8 +315,7 @@ tl_study_build(tl_study *s, tl_error *err)
 		for (int i = 0; i < k; i++) {
 			const tl_range *g = &s->var[i].range;
 			double *x = &s->x[(size_t)r * k + i];
-			*x = g->scale == TL_SCALE_LOG ? tl_scale_at(g->scale, g->low, g->high, *x)
-						      : g->low + *x * (g->high - g->low);
+			*x = tl_scale_at(g->scale, g->low, g->high, *x);
 		}
 	s->nruns = nruns;
 	return TL_OK;
