@@ -171,14 +171,6 @@ done:
 	return rc;
 }
 
-static int
-cmp_double(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-
-	return (x > y) - (x < y);
-}
-
 /* ---- reading a finished study ------------------------------------------------------ */
 
 int
@@ -419,9 +411,8 @@ print_failures(const sweep_study_in *in, const double *val, const signed char *o
 				u[m++] = tl_scale_unit(in->log_value[i] ? TL_SCALE_LOG : TL_SCALE_LINEAR,
 						       in->lo[i], in->hi[i], x);
 			}
-		qsort(u, (size_t)m, sizeof *u, cmp_double);
-		printf(" %s %.2f", in->names[1 + i],
-		       m % 2 ? u[m / 2] : 0.5 * (u[m / 2 - 1] + u[m / 2]));
+		qsort(u, (size_t)m, sizeof *u, tl_compare_double);
+		printf(" %s %.2f", in->names[1 + i], tl_quantile_sorted(u, m, 0.5));
 	}
 	printf("\n");
 	free(u);

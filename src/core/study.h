@@ -234,6 +234,14 @@ tl_status tl_src_estimate(long n, int k, const double *x, const double *y, doubl
 			  double *r2, tl_error *err);
 
 /*
+ * qsort's comparison of two doubles (NaN not ordered: keep them out), and
+ * the q-quantile of sorted v[0..n-1], n >= 1, linear between order
+ * statistics (Hyndman & Fan 1996 type 7; q = 0.5 gives the median).
+ */
+int tl_compare_double(const void *a, const void *b);
+double tl_quantile_sorted(const double *v, long n, double q);
+
+/*
  * The Wilson score interval of a binomial proportion, k successes in n
  * trials (the share of a study's runs that meet a criterion), at confidence
  * level (0.95): with p = k/n and z the standard normal quantile of

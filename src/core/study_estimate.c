@@ -21,19 +21,18 @@
 
 /* ---- estimators ---------------------------------------------------------- */
 
-static int
-cmp_double(const void *a, const void *b)
+int
+tl_compare_double(const void *a, const void *b)
 {
 	double x = *(const double *)a, y = *(const double *)b;
 	return (x > y) - (x < y);
 }
 
-/* The q-quantile of sorted v[0..n-1], linear between order statistics. */
-static double
-quantile(const double *v, int n, double q)
+double
+tl_quantile_sorted(const double *v, long n, double q)
 {
-	double h = q * (n - 1);
-	int lo = (int)floor(h);
+	double h = q * (double)(n - 1);
+	long lo = (long)floor(h);
 
 	if (lo >= n - 1)
 		return v[n - 1];
@@ -131,12 +130,12 @@ tl_sobol_estimate(long n, int k, const double *yA, const double *yB, const doubl
 	}
 	for (int i = 0; nboot > 0 && i < k; i++) {
 		double *c1 = b1 + (size_t)i * nboot, *ct = bt + (size_t)i * nboot;
-		qsort(c1, (size_t)nboot, sizeof *c1, cmp_double);
-		qsort(ct, (size_t)nboot, sizeof *ct, cmp_double);
-		out[i].s1_lo = quantile(c1, nboot, (1 - level) / 2);
-		out[i].s1_hi = quantile(c1, nboot, (1 + level) / 2);
-		out[i].st_lo = quantile(ct, nboot, (1 - level) / 2);
-		out[i].st_hi = quantile(ct, nboot, (1 + level) / 2);
+		qsort(c1, (size_t)nboot, sizeof *c1, tl_compare_double);
+		qsort(ct, (size_t)nboot, sizeof *ct, tl_compare_double);
+		out[i].s1_lo = tl_quantile_sorted(c1, nboot, (1 - level) / 2);
+		out[i].s1_hi = tl_quantile_sorted(c1, nboot, (1 + level) / 2);
+		out[i].st_lo = tl_quantile_sorted(ct, nboot, (1 - level) / 2);
+		out[i].st_hi = tl_quantile_sorted(ct, nboot, (1 + level) / 2);
 	}
 done:
 	free(idx);
@@ -239,18 +238,6 @@ done:
 
 /* ---- rejection ABC's summary (study.h) ---------------------------------- */
 
-/* quantile p of sorted v[0..n-1], Hyndman & Fan type 7 */
-static double
-quantile7(const double *v, long n, double p)
-{
-	double h = (double)(n - 1) * p;
-	long j = (long)floor(h);
-
-	if (j >= n - 1)
-		return v[n - 1];
-	return v[j] + (h - (double)j) * (v[j + 1] - v[j]);
-}
-
 void
 tl_abc_done(tl_abc *a)
 {
@@ -332,11 +319,11 @@ tl_abc_summarise(long n, int k, const double *x, const signed char *accept, cons
 		for (long j = 0; j < m; j++)
 			ss += (col[j] - v->mean) * (col[j] - v->mean);
 		v->sd = m > 1 ? sqrt(ss / (double)(m - 1)) : NAN;
-		qsort(col, (size_t)m, sizeof *col, cmp_double);
+		qsort(col, (size_t)m, sizeof *col, tl_compare_double);
 		v->min = col[0];
 		v->max = col[m - 1];
 		for (int q = 0; q < 5; q++)
-			v->q[q] = quantile7(col, m, qp[q]);
+			v->q[q] = tl_quantile_sorted(col, m, qp[q]);
 	}
 	free(col);
 	return TL_OK;

@@ -10,6 +10,7 @@
 #include "../core/csv.h"
 #include "../core/paper.h"
 #include "../core/params.h"
+#include "../core/study.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -17,13 +18,6 @@
 #include <string.h>
 
 /* ---- the map of a metric over two values -------------------------------- */
-
-static int
-cmp_double(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-	return x < y ? -1 : x > y;
-}
 
 /* The sorted distinct finite values of column c over all rows into v; their count. */
 static int
@@ -36,7 +30,7 @@ distinct_values(const tl_sweep_table *t, int c, double *v)
 		if (isfinite(x))
 			v[n++] = x;
 	}
-	qsort(v, (size_t)n, sizeof *v, cmp_double);
+	qsort(v, (size_t)n, sizeof *v, tl_compare_double);
 	for (int i = 0; i < n; i++)
 		if (m == 0 || v[i] != v[m - 1])
 			v[m++] = v[i];
@@ -46,7 +40,7 @@ distinct_values(const tl_sweep_table *t, int c, double *v)
 static int
 index_of(const double *v, int n, double x)
 {
-	const double *p = bsearch(&x, v, (size_t)n, sizeof *v, cmp_double);
+	const double *p = bsearch(&x, v, (size_t)n, sizeof *v, tl_compare_double);
 	return p ? (int)(p - v) : -1;
 }
 
