@@ -446,13 +446,17 @@ tests/fuzz/libtorsolab-fuzz.a: $(FUZZ_CORE_OBJS)
 tests/fuzz/fuzz_%: $(srcdir)/tests/fuzz/fuzz_%.c $(srcdir)/tests/fuzz/fuzz.h tests/fuzz/libtorsolab-fuzz.a
 	$(AM_V_CCLD)$(CLANG) $(FUZZ_CPPFLAGS) $(FUZZ_CFLAGS) -fsanitize=fuzzer $< \
 		tests/fuzz/libtorsolab-fuzz.a $(GSL_LIBS) $(LINALG_LIBS) $(LIBS) -lm -o $@
+# The seeds are made afresh each time (they follow data/ and lessons/); the
+# working corpus, which libFuzzer grows over hours, is only created, never
+# emptied: a rebuild must not throw away what a long run found.
 fuzz: $(FUZZ_BINS)
 	@for t in $(FUZZ_TARGETS); do \
-		rm -rf tests/fuzz/corpus/$$t; \
-		$(SHELL) $(srcdir)/tests/fuzz/seeds.sh $$t tests/fuzz/corpus/$$t $(srcdir) || exit 1; \
+		rm -rf tests/fuzz/seeds/$$t; \
+		$(SHELL) $(srcdir)/tests/fuzz/seeds.sh $$t tests/fuzz/seeds/$$t $(srcdir) || exit 1; \
+		$(MKDIR_P) tests/fuzz/corpus/$$t; \
 	done
 	@echo "fuzz targets: $(FUZZ_BINS)"
-	@echo "run one: tests/fuzz/fuzz_model -max_total_time=120 tests/fuzz/corpus/model"
+	@echo "run one: tests/fuzz/fuzz_model -max_total_time=120 tests/fuzz/corpus/model tests/fuzz/seeds/model"
 	@echo "or all:  make fuzz-run FUZZ_TIME=120"
 FUZZ_TIME = 60
 fuzz-run: fuzz
@@ -460,7 +464,8 @@ fuzz-run: fuzz
 		echo "== fuzz_$$t, $(FUZZ_TIME) s"; \
 		$(MKDIR_P) tests/fuzz/found/$$t; \
 		tests/fuzz/fuzz_$$t -max_total_time=$(FUZZ_TIME) -print_final_stats=1 \
-			-artifact_prefix=tests/fuzz/found/$$t/ tests/fuzz/corpus/$$t || exit 1; \
+			-artifact_prefix=tests/fuzz/found/$$t/ tests/fuzz/corpus/$$t \
+			tests/fuzz/seeds/$$t || exit 1; \
 	done
 else
 fuzz fuzz-run:
@@ -471,7 +476,8 @@ endif
 .PHONY: fuzz fuzz-run
 clean-local: clean-fuzz
 clean-fuzz:
-	rm -rf tests/fuzz/obj tests/fuzz/corpus tests/fuzz/found tests/fuzz/libtorsolab-fuzz.a \
+	rm -rf tests/fuzz/obj tests/fuzz/seeds tests/fuzz/corpus tests/fuzz/found \
+		tests/fuzz/libtorsolab-fuzz.a \
 		$(FUZZ_BINS)
 .PHONY: clean-fuzz
 
