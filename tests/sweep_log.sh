@@ -3,8 +3,8 @@
 # NAME=...:log): the shipped recliner range is sampled a decade a level on a
 # grid; the header says so in the command and the value line, so --resume
 # refuses the same study on a linear scale; --analyse fits its log10;
-# --accept bins it in log10; plot sweep draws it on a log axis; a log range
-# through 0 is refused.
+# --accept bins it in log10; plot sweep draws it on a log axis and maps it in
+# log10; a log range through 0 is refused.
 . "${top_srcdir:-..}/tests/lib.sh"
 cd "$TMPD" || exit 1
 
@@ -57,6 +57,19 @@ run plot sweep log.csv --script .
 expect_status 0 "plot sweep --script"
 checks=$((checks + 1))
 grep -q '^set logscale x' torsolab-sweep.gp || fail "plot sweep of a log value: no log x axis"
+
+# plot sweep --map: a log value mapped in log10 (equal cells for its decades)
+run sweep --vary recliner_stiffness --vary backset --levels 3 -o map.csv
+expect_status 0 "a grid of a log and a linear value"
+run plot sweep map.csv --map --script .
+expect_status 0 "plot sweep --map --script"
+checks=$((checks + 1))
+grep -q "^set xlabel 'log10 recliner_stiffness \[N m/rad\]'" torsolab-sweep-map.gp ||
+	fail "the map's x axis does not say log10: $(grep xlabel torsolab-sweep-map.gp)"
+checks=$((checks + 1))
+[ "$(awk '/map x y z/ { m = 1; next } m && NF == 3 { print $1 } m && NF == 0 { exit }' \
+	torsolab-sweep-map.dat | tr '\n' ' ')" = "3.51851394 5.01851394 6.51851394 " ] ||
+	fail "the map's x nodes are not log10 of 3300, 1.04e5, 3.3e6: $(grep -A3 'map x y z' torsolab-sweep-map.dat)"
 
 # refusals
 run sweep --vary pivot_x=log

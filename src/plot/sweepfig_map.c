@@ -44,6 +44,32 @@ index_of(const double *v, int n, double x)
 	return p ? (int)(p - v) : -1;
 }
 
+/*
+ * A log-uniform value (sweepfig.h's logscale) is mapped in log10 of it:
+ * its grid levels are then evenly spaced, as a map's cells and its
+ * contour's linear crossings need, and its axis says "log10".  x <= 0
+ * cannot be on a log range; NaN leaves such a point out.
+ */
+static void
+to_log10(double *v, long n)
+{
+	for (long i = 0; i < n; i++)
+		v[i] = v[i] > 0 ? log10(v[i]) : NAN;
+}
+
+static void
+set_value_axis(tl_axis *ax, const tl_sweep_table *t, int c)
+{
+	char name[TL_FIG_TEXT_MAX];
+
+	if (!t->logscale[c]) {
+		tl_axis_set(ax, t->name[c], t->unit[c]);
+		return;
+	}
+	snprintf(name, sizeof name, "log10 %.200s", t->name[c]);
+	tl_axis_set(ax, name, t->unit[c]);
+}
+
 /* A value column by name (NULL: the default'th varied value); the list of choices on error. */
 static int
 value_column(const tl_sweep_table *t, const char *value, int dflt, tl_error *err)
@@ -268,6 +294,10 @@ add_optimum(const tl_sweep_table *t, tl_panel *p, int xc, int yc, tl_error *err)
 		if (t->run[r] == t->optimum) {
 			double ox = t->val[(size_t)r * t->ncols + xc], oy = t->val[(size_t)r * t->ncols + yc];
 			tl_series *se;
+			if (t->logscale[xc])
+				to_log10(&ox, 1);
+			if (t->logscale[yc])
+				to_log10(&oy, 1);
 			snprintf(buf, sizeof buf, "optimum (run %ld)", t->optimum);
 			if ((se = tl_panel_add_series(p, buf, &ox, &oy, 1, 1, err)) == NULL)
 				return err->status;
@@ -337,8 +367,8 @@ tl_sweepfig_map(const tl_sweep_table *t, const char *metric, const char *xvalue,
 	}
 	if ((p = tl_figure_add_panel(fig, "", err)) == NULL)
 		goto fail;
-	tl_axis_set(&p->x, t->name[xc], t->unit[xc]);
-	tl_axis_set(&p->y, t->name[yc], t->unit[yc]);
+	set_value_axis(&p->x, t, xc);
+	set_value_axis(&p->y, t, yc);
 	p->legend_pos = TL_LEGEND_BELOW;
 	if (grid) {
 		z = calloc((size_t)nx * (size_t)ny, sizeof *z);
@@ -356,6 +386,11 @@ tl_sweepfig_map(const tl_sweep_table *t, const char *metric, const char *xvalue,
 			     metric);
 		goto fail;
 	}
+	/* after the runs found their nodes by their values */
+	if (t->logscale[xc])
+		to_log10(gx, grid ? nx : npts);
+	if (t->logscale[yc])
+		to_log10(gy, grid ? ny : npts);
 	if (grid)
 		m = tl_panel_set_zmap(p, 1, gx, nx, gy, ny, z, t->name[col[0]], t->unit[col[0]], err);
 	else
