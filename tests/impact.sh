@@ -21,11 +21,27 @@ expect_stdout "energy closure" "report has the energy account"
 
 run impact --torso rigid --metrics
 expect_status 0 "impact --metrics"
-expect_line "$TMPD/out" 1 "metric,unit,value" "metrics CSV header"
+expect_line "$TMPD/out" 1 "metric,unit,value,at_run_end" "metrics CSV header"
+checks=$((checks + 1))
+awk -F, 'NR > 1 && $4 != 0 { bad = 1 } NF != 4 { bad = 1 } END { exit bad }' "$TMPD/out" ||
+	fail "a full run's metrics CSV: not four columns, or a time at the run's end"
 expect_stdout "t1_ax_rise_slope,m/s^3," "metrics has the rise slope"
 expect_stdout "nic_max,m^2/s^2," "metrics has NIC"
 expect_stdout "t1_ax_sled_slope_to_peak,m/s^3," "metrics has the slope to the peak"
 expect_stdout "t1_ax_sled_steepest_10ms,m/s^3," "metrics has the steepest 10 ms"
+# a run that stops during the head-restraint contact (80.5 to 172 ms): T-HRC
+# end is the last sample, marked in the CSV and the report, not a contact end
+run impact --duration 100 --metrics
+expect_status 0 "impact --duration 100 --metrics"
+expect_stdout "thrc_end,ms,100,1" "T-HRC end at the run's end marked"
+checks=$((checks + 1))
+grep -q '^thrc_start,ms,80\.5[0-9]*,0$' "$TMPD/out" || fail "T-HRC start inside the run: $(grep thrc_start "$TMPD/out")"
+run impact --duration 100
+expect_status 0 "impact --duration 100"
+checks=$((checks + 1))
+grep -q '^  T-HRC end  *100 ms (end)$' "$TMPD/out" ||
+	fail "the report does not mark T-HRC end at the run's end: $(grep 'T-HRC end' "$TMPD/out")"
+expect_stdout "during the head-restraint contact" "the report's note says why"
 
 # the steepest 10 ms recomputed from the written trace (the same CFC 60
 # channel): the largest (x[i+100] - x[i]) / 10 ms with i + 100 <= the peak
@@ -275,7 +291,7 @@ checks=$((checks + 1))
 # over inside 20 ms)
 [ "$(grep -c '^    its time  *20 ms (end)$' "$TMPD/out")" -ge 1 ] ||
 	fail "the T1 peaks' times at the end of a 20 ms run: $(grep 'its time' "$TMPD/out")"
-expect_stdout "(end): the run ended before the peak (its time is the last sample, 20 ms)" \
+expect_stdout "(the time is the last sample, 20 ms)" \
 	"a 20 ms run says its peaks are at its end"
 expect_width "$TMPD/out" "impact report of a 20 ms run"
 checks=$((checks + 1))
@@ -283,7 +299,7 @@ grep -E ' (mm|deg|m/s)$' "$TMPD/out" | grep -E ' -?[0-9.]+e-[0-9]+ | -0 ' >"$TMP
 	fail "noise printed (20 ms): $(head -3 "$TMPD/noise")"
 run impact --duration 20 --metrics
 checks=$((checks + 1))
-grep -q ',-0$' "$TMPD/out" && fail "impact --metrics prints -0: $(grep ',-0$' "$TMPD/out")"
+grep -q ',-0,[01]$' "$TMPD/out" && fail "impact --metrics prints -0: $(grep ',-0,[01]$' "$TMPD/out")"
 run compare --duration 20
 expect_stdout "c1_t1_dx_max_time: the run ended before the peak" \
 	"compare of a 20 ms run says which peaks are at its end"

@@ -443,20 +443,26 @@ print_metrics_human(const tl_impact_metrics *m, double tol, run_end e)
 			      "rebound that starts there - are not computed: '-'.)", 3);
 }
 
+/*
+ * at_run_end is 1 on a time whose value is the run's last sample, which the
+ * human report marks "(end)": the event had not ended (T-HRC still in
+ * contact) or the peak was not reached when the run stopped (END_NOTE), so
+ * the figure is only where the run stopped.
+ */
 static void
-print_metrics_csv(const tl_impact_metrics *m)
+print_metrics_csv(const tl_impact_metrics *m, run_end e)
 {
-	printf("metric,unit,value\n");
+	printf("metric,unit,value,at_run_end\n");
 	for (size_t r = 0; r < NROWS; r++) {
 		double v = metric_rows[r].get(m);
 		printf("%s,%s,", metric_rows[r].name, metric_rows[r].unit);
 		if (!isnan(v))
 			printf("%.10g", v + 0.0);   /* + 0.0: never -0 */
-		printf("\n");
+		printf(",%d\n", impact_at_end(&metric_rows[r], v, e));
 	}
 	printf("head_torso_rotation_pattern,,");
 	tl_csv_put_text(stdout, tl_rot_pattern_name(m->rot_pattern));
-	printf("\nnkm_case,,%s\n", m->nkm.max > 0 ? tl_nkm_case_names[m->nkm.which] : "");
+	printf(",0\nnkm_case,,%s,0\n", m->nkm.max > 0 ? tl_nkm_case_names[m->nkm.which] : "");
 }
 
 /* A unit as a name suffix: "m/s^2" -> "m_s2", "N m" -> "N_m", "m^2/s^2" -> "m2_s2". */
@@ -565,7 +571,7 @@ cmd_impact(int argc, char **argv)
 		rc = write_histories(w, a.csv, a.raw, a.force);
 	if (rc == 0 && !to_stdout) {
 		if (a.metrics) {
-			print_metrics_csv(&m);
+			print_metrics_csv(&m, impact_run_end_of(w));
 		} else {
 			impact_print_setup(&in, w, a.torso);
 			print_metrics_human(&m, a.tol, impact_run_end_of(w));

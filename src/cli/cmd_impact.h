@@ -54,11 +54,11 @@ typedef struct run_end {
 	double t_ms, dt_ms;
 } run_end;
 
-/* What the reports say under their tables when a peak is the last sample. */
+/* What the reports say under their tables when a time is the last sample. */
 #define END_NOTE                                                                      \
-	"the run ended before the peak (its time is the last sample, %g ms): the figure " \
-	"is only where the run stopped, and so is its rise slope; run longer "            \
-	"(--duration)."
+	"the run ended before the peak, or during the head-restraint contact (the time " \
+	"is the last sample, %g ms): the figure is only where the run stopped, and so "  \
+	"are the rise slope and what is taken up to T-HRC end; run longer (--duration)."
 
 /* sled acceleration of the pulse p at t (tl_impact_run's input) */
 double impact_pulse_accel(const void *p, double t);

@@ -163,7 +163,7 @@ const cli_command cli_commands[] = {
 	  "      --force          let --csv replace an existing file\n"
 	  "      --raw            no filters: unfiltered channels in --csv, and only the\n"
 	  "                       metrics of unfiltered channels (any --rate will do)\n"
-	  "      --metrics        print only the metrics, as CSV (metric,unit,value)\n"
+	  "      --metrics        the metrics alone, as CSV: metric,unit,value,at_run_end\n"
 	  "      --rate HZ        output samples per second (default 10000; CFC 600 needs 6000)\n"
 	  "      --duration MS    simulated time after pulse onset (default 300)\n"
 	  "      --tol TOL        integrator tolerance (default 1e-5)\n" },

@@ -187,7 +187,8 @@ double tl_metric_percent(double flexible, double rigid);
 /*
  * What a row is, for the resolution the reports round it to
  * (tl_metric_resolved): a displacement in mm, an angle in deg, a velocity
- * in m/s, the time of the extreme above it, or a figure kept as computed.
+ * in m/s, a time (of the extreme above it, or of T-HRC: the reports mark
+ * one that is the run's last sample), or a figure kept as computed.
  */
 typedef enum tl_metric_kind {
 	TL_METRIC_PLAIN, TL_METRIC_MM, TL_METRIC_DEG, TL_METRIC_M_S, TL_METRIC_TIME
