@@ -167,6 +167,19 @@ awk -F, 'NR == 2 { if ($2 < 35.5 || $2 > 35.7) exit 1 }' "$TMPD/out" ||
 	fail "fore-aft apparent mass at 0.001 Hz is not the total mass 35.6 kg: $(tail -n 1 "$TMPD/out" | cut -d, -f1-3)"
 run frf --points nowhere
 expect_status 2 "unknown point"
+# the half-power table follows the excitation: under fore-aft motion its first
+# channel is |M_x|, whose first peak is the local maximum of the CSV's column
+run frf --excitation x
+expect_status 0 "frf --excitation x"
+expect_stdout "Half-power (-3 dB) damping from FRF peaks, fore-aft platform motion" \
+	"half-power under fore-aft motion"
+hp=$(awk '/^ apparent mass, fore-aft/ { print $4 }' "$TMPD/out")
+run frf --excitation x --csv --step 0.01
+checks=$((checks + 1))
+awk -F, -v hp="$hp" 'NR > 1 { f[NR] = $1; m[NR] = $2 }
+	END { for (i = 3; i < NR; i++) if (m[i] > m[i - 1] && m[i] >= m[i + 1]) { pk = f[i]; break }
+	      d = pk - hp; exit !(hp != "" && d < 0.0051 && d > -0.0051) }' "$TMPD/out" ||
+	fail "the fore-aft half-power peak $hp Hz is not |M_x|'s first maximum"
 
 # not a terminal: torsolab alone prints the modes and a hint
 "$TORSOLAB" </dev/null >"$TMPD/out" 2>"$TMPD/err"

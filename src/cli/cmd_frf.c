@@ -69,7 +69,7 @@ cmd_frf(int argc, char **argv)
 
 	if (!csv) {
 		report_model_header(stdout, &m, &a.lin);
-		report_halfpower(stdout, &m, &a);
+		report_halfpower(stdout, &m, &a, fo.exc);
 		printf("\nApparent mass and transmissibility magnitudes, %s platform motion "
 		       "(every 1 Hz; --csv for all %d points with phase)\n",
 		       fo.exc == TL_EXCITE_Z ? "vertical" : "fore-aft", npts);

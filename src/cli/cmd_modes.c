@@ -98,7 +98,7 @@ cmd_modes(int argc, char **argv)
 		if (ht || hr)
 			report_comparison(stdout, &m, &a, ht ? &t : NULL, hr ? &r : NULL);
 	}
-	report_halfpower(stdout, &m, &a);
+	report_halfpower(stdout, &m, &a, TL_EXCITE_Z);   /* Kitazaki's test */
 	if (shapes)
 		report_shapes(stdout, &m, &a);
 	if (sens)

@@ -272,15 +272,15 @@ report_comparison(FILE *fp, const tl_model *m, const tl_analysis *a, const tl_ta
 }
 
 void
-report_halfpower(FILE *fp, const tl_model *m, const tl_analysis *a)
+report_halfpower(FILE *fp, const tl_model *m, const tl_analysis *a, tl_excitation exc)
 {
 	enum { NCH = 3 };
 	tl_frf_grid g = { TL_FRF_DEFAULT_F0, TL_FRF_DEFAULT_F1, 0.01 };
 	int npts = tl_frf_grid_count(&g);
 	int top_cg = tl_linear_cg_point(&a->lin, m->nseg - 1);
 	int t1 = m->nseg >= 2 ? m->nseg - 2 : 0;  /* the joint below the top segment */
-	tl_frf_channel ch[NCH] = { { TL_CH_MASS_Z, 0 }, { TL_CH_POINT_X, t1 },
-				   { TL_CH_POINT_X, top_cg } };
+	tl_frf_channel ch[NCH] = { { exc == TL_EXCITE_X ? TL_CH_MASS_X : TL_CH_MASS_Z, 0 },
+				   { TL_CH_POINT_X, t1 }, { TL_CH_POINT_X, top_cg } };
 	char label[NCH][96];
 	double *f = malloc(sizeof(double) * (size_t)npts);
 	double *mag = malloc(sizeof(double) * NCH * (size_t)npts);
@@ -296,12 +296,13 @@ report_halfpower(FILE *fp, const tl_model *m, const tl_analysis *a)
 		free(h);
 		return;
 	}
-	snprintf(label[0], sizeof label[0], "apparent mass, vertical");
+	snprintf(label[0], sizeof label[0], "apparent mass, %s",
+		 exc == TL_EXCITE_X ? "fore-aft" : "vertical");
 	snprintf(label[1], sizeof label[1], "%s fore-aft transmissibility", a->lin.point[t1].name);
 	snprintf(label[2], sizeof label[2], "%s CG fore-aft transmissibility",
 		 a->lin.point[top_cg].name);
 	/* the same sweep the application draws (modal residues, direct solve as fallback) */
-	if (tl_frf_sweep(&a->lin, &a->dmp, TL_EXCITE_Z, &g, ch, NCH, h, &err) != TL_OK) {
+	if (tl_frf_sweep(&a->lin, &a->dmp, exc, &g, ch, NCH, h, &err) != TL_OK) {
 		fprintf(fp, "\n(half-power estimates skipped: %s)\n", err.text);
 		free(f);
 		free(mag);
@@ -313,8 +314,8 @@ report_halfpower(FILE *fp, const tl_model *m, const tl_analysis *a)
 	for (int k = 0; k < NCH * npts; k++)
 		mag[k] = cabs(h[k]);
 	free(h);
-	fprintf(fp, "\nHalf-power (-3 dB) damping from FRF peaks, vertical platform motion, "
-		    "%.2f-%.0f Hz\n", g.f0, g.f1);
+	fprintf(fp, "\nHalf-power (-3 dB) damping from FRF peaks, %s platform motion, "
+		    "%.2f-%.0f Hz\n", exc == TL_EXCITE_X ? "fore-aft" : "vertical", g.f0, g.f1);
 	fprintf(fp, " channel                                 peak [Hz]  zeta_hp   "
 		    "nearest mode: f_n   zeta\n");
 	for (int c = 0; c < NCH; c++) {

@@ -31,8 +31,12 @@ void report_undamped(FILE *fp, const tl_model *m, const tl_analysis *a);
  */
 void report_comparison(FILE *fp, const tl_model *m, const tl_analysis *a, const tl_targets *t,
 		       const tl_targets *ref);
-/* Half-power damping estimates at FRF peaks beside the eigen results. */
-void report_halfpower(FILE *fp, const tl_model *m, const tl_analysis *a);
+/*
+ * Half-power damping estimates at FRF peaks beside the eigen results, for
+ * the platform motion exc: the apparent mass along it, T1's and the top
+ * segment's CG fore-aft transmissibility.
+ */
+void report_halfpower(FILE *fp, const tl_model *m, const tl_analysis *a, tl_excitation exc);
 void report_shapes(FILE *fp, const tl_model *m, const tl_analysis *a);
 void report_sensitivities(FILE *fp, const tl_model *m, const tl_analysis *a);
 void report_sensitivities_csv(FILE *fp, const tl_model *m, const tl_analysis *a);
