@@ -114,11 +114,8 @@ find_run(const opt_state *s, const double *x)
 	for (long k = 0; k < s->r->nruns; k++) {
 		int same = 1;
 		for (int i = 0; i < s->p->n && same; i++)
-			same = s->p->scale[i] == TL_SCALE_LOG
-				       ? fabs(value_unit(s->p, i, s->r->run[k].x[i]) -
-					      value_unit(s->p, i, x[i])) <= TL_OPT_SAME
-				       : fabs(s->r->run[k].x[i] - x[i]) <=
-						 TL_OPT_SAME * (s->p->hi[i] - s->p->lo[i]);
+			same = fabs(value_unit(s->p, i, s->r->run[k].x[i]) - value_unit(s->p, i, x[i])) <=
+			       TL_OPT_SAME;
 		if (same)
 			return k;
 	}
@@ -477,13 +474,11 @@ tl_optimise(const tl_opt_problem *p, tl_opt_result *r, tl_error *err)
 		for (int side = 0; side < 2; side++) {
 			long best = r->best, k;
 			memcpy(x, r->run[best].x, (size_t)p->n * sizeof *x);
-			if (p->scale[i] == TL_SCALE_LOG) {
-				/* +-near of the range in its unit coordinate */
+			/* +-near of the range in its unit coordinate (in log10 for a log value),
+			 * held inside the range */
+			{
 				double v = value_unit(p, i, x[i]) + (side ? 1 : -1) * p->near;
-				x[i] = v <= 0 ? p->lo[i] : unit_value(p, i, v);
-			} else {
-				x[i] += (side ? 1 : -1) * p->near * (p->hi[i] - p->lo[i]);
-				x[i] = x[i] < p->lo[i] ? p->lo[i] : x[i] > p->hi[i] ? p->hi[i] : x[i];
+				x[i] = v <= 0 ? p->lo[i] : v >= 1 ? p->hi[i] : unit_value(p, i, v);
 			}
 			if (x[i] == r->run[best].x[i])
 				continue;
