@@ -33,6 +33,25 @@ parse(const char *text, tl_error *err)
 	return l;
 }
 
+/*
+ * A run of lesson l and its start model in m (the two steps every test here
+ * begins with); a failed allocation ends the test program, which cannot go
+ * on without a run.
+ */
+static tl_lesson_run *
+start_run(const tl_lesson *l, tl_model *m)
+{
+	tl_lesson_run *run = NULL;
+	tl_error err;
+
+	if (tl_lesson_run_alloc(l, &run, &err) != TL_OK) {
+		printf("FAIL: tl_lesson_run_alloc: %s\n", err.text);
+		exit(1);
+	}
+	tl_lesson_start_model(l, m);
+	return run;
+}
+
 /* Closed form of the pendulum for model m (one upright segment, CG on the axis). */
 static double
 pendulum_f(const tl_model *m)
@@ -60,8 +79,7 @@ render_intro(const char *text, tl_status *st, tl_error *err)
 		*st = err->status;
 		return NULL;
 	}
-	tl_lesson_run_alloc(l, &run, err);
-	tl_lesson_start_model(l, &m);
+	run = start_run(l, &m);
 	tl_lesson_update(run, &m, TL_GRAVITY_MODEL);
 	*st = tl_lesson_render(run, TL_PART_INTRO, 0, 0, &out, err);
 	tl_lesson_run_free(run);
@@ -121,8 +139,7 @@ test_expressions(void)
 	CHECK(l != NULL, "minimal lesson: %s", err.text);
 	if (l == NULL)
 		return;
-	tl_lesson_run_alloc(l, &run, &err);
-	tl_lesson_start_model(l, &m);
+	run = start_run(l, &m);
 	CHECK(tl_lesson_update(run, &m, TL_GRAVITY_MODEL) == TL_OK, "analysis of head-on-t1");
 	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
 		double v = NAN;
@@ -305,8 +322,7 @@ test_tasks(void)
 	CHECK(tl_lesson_task_nhints(l, 0) == 2, "two hints");
 	CHECK(strcmp(tl_lesson_task_change(l, 0), "T1.stiffness") == 0, "change text");
 	CHECK(strcmp(tl_lesson_task_change(l, 1), "gravity") == 0, "change text 2");
-	tl_lesson_run_alloc(l, &run, &err);
-	tl_lesson_start_model(l, &m);
+	run = start_run(l, &m);
 	m0 = m;
 	CHECK(tl_lesson_current_task(run) == -1, "no task yet");
 	tl_lesson_begin_task(run, 0, &m, TL_GRAVITY_MODEL, &err);
@@ -510,8 +526,7 @@ test_seated(void)
 	CHECK(l != NULL, "seated lesson: %s", l ? "" : err.text);
 	if (l == NULL)
 		return;
-	tl_lesson_run_alloc(l, &run, &err);
-	tl_lesson_start_model(l, &m);
+	run = start_run(l, &m);
 	tl_lesson_update(run, &m, TL_GRAVITY_MODEL);
 #define EV(e) (tl_lesson_eval_string(l, run, (e), &v, &err) == TL_OK ? v : (printf("%s: %s\n", (e), err.text), NAN))
 	/* the shipped medium pulse is a haversine: T = 2 dv / a_p, |A(f)|/dv closed form */
@@ -681,8 +696,7 @@ test_seat(void)
 	CHECK(l != NULL, "seat lesson: %s", l ? "" : err.text);
 	if (l == NULL)
 		return;
-	tl_lesson_run_alloc(l, &run, &err);
-	tl_lesson_start_model(l, &m);
+	run = start_run(l, &m);
 	CHECK(tl_lesson_seat(run) != NULL, "the run has a seat");
 	seat = *tl_lesson_seat(run);
 	CHECK_REL("the lesson's seat edit", seat.zone[3].foam.E, 160e3, 1e-12);
@@ -771,8 +785,7 @@ test_withheld_goals(void)
 	CHECK(l != NULL, "prediction lesson: %s", l ? "" : err.text);
 	if (l == NULL)
 		return;
-	tl_lesson_run_alloc(l, &run, &err);
-	tl_lesson_start_model(l, &m);
+	run = start_run(l, &m);
 	tl_lesson_begin_task(run, 0, &m, TL_GRAVITY_MODEL, &err);
 	tl_lesson_update(run, &m, TL_GRAVITY_MODEL);
 	m0 = m;
@@ -825,8 +838,7 @@ test_budget(void)
 	CHECK(l != NULL, "budget lesson: %s", l ? "" : err.text);
 	if (l == NULL)
 		return;
-	tl_lesson_run_alloc(l, &run, &err);
-	tl_lesson_start_model(l, &m);
+	run = start_run(l, &m);
 	tl_lesson_begin_task(run, 0, &m, TL_GRAVITY_MODEL, &err);
 	tl_lesson_update(run, &m, TL_GRAVITY_MODEL);
 	m0 = m;
