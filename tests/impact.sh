@@ -90,8 +90,14 @@ expect_status 2 "compare over the memory cap"
 
 run compare --csv --duration 200
 expect_status 0 "compare --csv"
-expect_line "$TMPD/out" 1 "metric,unit,flexible,rigid,rigid_vs_flexible_percent,paper" \
+expect_line "$TMPD/out" 1 \
+	"metric,unit,flexible,rigid,rigid_vs_flexible_percent,paper,flexible_at_run_end,rigid_at_run_end" \
 	"compare CSV columns"
+checks=$((checks + 1))
+grep -q ',1,[01]$\|,[01],1$' "$TMPD/out" && fail "a 200 ms compare has a time at its end: $(grep ',1,[01]$\|,[01],1$' "$TMPD/out")"
+run compare --csv --duration 100
+expect_status 0 "compare --csv --duration 100"
+expect_stdout "thrc_end,ms,100,100,,,1,1" "compare marks T-HRC end at the run's end in both torsos"
 expect_stdout 't1_ax_peak,m/s^2,' "compare has the T1 peak"
 expect_stdout 'rigid +34.5 %' "compare quotes the paper's T1 figure"
 expect_stdout 'head_torso_rotation_pattern,,' "compare has the rotation patterns"
@@ -349,7 +355,7 @@ awk -F, 'NR > 1 && $5 != "" {
 	END { exit bad }' "$TMPD/out" > "$TMPD/pc" || fail "compare percentages: $(head -3 "$TMPD/pc")"
 expect_stdout 'c1_t1_dx_sled_max,mm,' "compare has C1-T1 along sled x"
 checks=$((checks + 1))
-grep -q '^c1_t1_dx_sled_max,mm,.*,flexible 77 mm; rigid 93 mm; rigid +20 %$' "$TMPD/out" ||
+grep -q '^c1_t1_dx_sled_max,mm,.*,flexible 77 mm; rigid 93 mm; rigid +20 %,0,0$' "$TMPD/out" ||
 	fail "C1-T1 paper text: $(grep '^c1_t1_dx_sled_max,' "$TMPD/out")"
 
 # The neck-stop torso beside the paper's: seated-torso.ini's every line but

@@ -466,7 +466,10 @@ cmd_compare(int argc, char **argv)
 		goto done;
 	if (a.csv_flag) {
 		char pt[256];
-		printf("metric,unit,flexible,rigid,rigid_vs_flexible_percent,paper\n");
+		run_end ef = impact_run_end_of(wf), er = impact_run_end_of(wr);
+		/* the *_at_run_end columns as impact --metrics's at_run_end */
+		printf("metric,unit,flexible,rigid,rigid_vs_flexible_percent,paper,"
+		       "flexible_at_run_end,rigid_at_run_end\n");
 		for (size_t r = 0; r < NROWS; r++) {
 			const metric_row *row = &metric_rows[r];
 			double f = row->get(&mf), g = row->get(&mr), p = tl_metric_percent(f, g);
@@ -482,7 +485,7 @@ cmd_compare(int argc, char **argv)
 			printf(",");
 			paper_text(row->name, pt, sizeof pt);
 			tl_csv_put_text(stdout, pt);
-			printf("\n");
+			printf(",%d,%d\n", impact_at_end(row, f, ef), impact_at_end(row, g, er));
 		}
 		printf("head_torso_rotation_pattern,,");
 		tl_csv_put_text(stdout, tl_rot_pattern_name(mf.rot_pattern));
@@ -491,7 +494,7 @@ cmd_compare(int argc, char **argv)
 		printf(",,");
 		paper_text("head_torso_rotation_pattern", pt, sizeof pt);
 		tl_csv_put_text(stdout, pt);
-		printf("\n");
+		printf(",0,0\n");
 		goto done;
 	}
 	impact_print_setup(&in, wf, TL_TORSO_FLEXIBLE);

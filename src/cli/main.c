@@ -173,7 +173,8 @@ const cli_command cli_commands[] = {
 	  "flexible vs rigid torso in the rear impact, beside the paper's figures",
 	  "  -m, --model FILE, -s, --seat SEAT, -p, --pulse PULSE  as for impact\n"
 	  "      --csv            one CSV row per metric: metric,unit,flexible,rigid,\n"
-	  "                       rigid_vs_flexible_percent,paper\n"
+	  "                       rigid_vs_flexible_percent,paper,flexible_at_run_end,\n"
+	  "                       rigid_at_run_end\n"
 	  "      --sensitivity[=RANGES]  the comparison with each uncertain parameter at the\n"
 	  "                       two ends of its documented range (ranges file, default\n"
 	  "                       paper-seat), one row each; with --csv: parameter,value,unit,\n"
