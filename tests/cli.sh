@@ -181,6 +181,25 @@ awk -F, -v hp="$hp" 'NR > 1 { f[NR] = $1; m[NR] = $2 }
 	      d = pk - hp; exit !(hp != "" && d < 0.0051 && d > -0.0051) }' "$TMPD/out" ||
 	fail "the fore-aft half-power peak $hp Hz is not |M_x|'s first maximum"
 
+# a model's relative targets path is taken from the model's directory alone:
+# t/k.ini in the current directory, not beside the model, is not read
+mkdir -p "$TMPD/tg/sub" "$TMPD/tg/t"
+sed 's|^targets = .*|targets = t/k.ini|' "$top_srcdir/data/models/seated-torso.ini" >"$TMPD/tg/sub/m.ini"
+cp "$top_srcdir/data/targets/kitazaki-griffin-1998.ini" "$TMPD/tg/t/k.ini"
+(cd "$TMPD/tg" && "$TORSOLAB" modes -m sub/m.ini) >"$TMPD/out" 2>"$TMPD/err"
+status=$?
+expect_status 0 "modes with its targets not found (a warning)"
+expect_stderr_line "t/k.ini: no such file (a relative path is taken from the directory" \
+	"the model's targets: where a relative path is taken from"
+checks=$((checks + 1))
+grep -q "experiment: Kitazaki" "$TMPD/out" && fail "t/k.ini read from the current directory"
+mkdir -p "$TMPD/tg/sub/t"
+cp "$TMPD/tg/t/k.ini" "$TMPD/tg/sub/t/k.ini"
+(cd "$TMPD/tg" && "$TORSOLAB" modes -m sub/m.ini) >"$TMPD/out" 2>"$TMPD/err"
+status=$?
+expect_status 0 "the model's targets beside it"
+expect_stdout "experiment: Kitazaki" "the targets beside the model are read"
+
 # not a terminal: torsolab alone prints the modes and a hint
 "$TORSOLAB" </dev/null >"$TMPD/out" 2>"$TMPD/err"
 status=$?

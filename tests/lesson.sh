@@ -440,6 +440,38 @@ for name in $(awk 'NF && !/^METRIC/ { sub(/\(.*/, "", $1); print $1 }' "$TMPD/ou
 		fail "quantity '$name' is not in torsolab-lessons(7)"
 done
 
+# --- where a lesson's model is found: a relative path from the lesson's
+# directory alone (the same lesson reads the same model wherever it is run;
+# it fell back on the current directory), a bare name also among the
+# course's own models; and torsolab-lessons(7)'s EXAMPLE works as copied ---
+mkdir -p "$TMPD/where/course" "$TMPD/where/models"
+cp "$top_srcdir/lessons/models/head-on-t1.ini" "$TMPD/where/models/"
+printf '@lesson Where\n@model models/head-on-t1.ini\nf = {f(1):.4f} Hz\n' >"$TMPD/where/course/l.txt"
+(cd "$TMPD/where" && "$TORSOLAB" lesson course/l.txt --print) >"$TMPD/out" 2>"$TMPD/err"
+status=$?
+expect_status 66 "a relative @model path not beside the lesson, but in the current directory"
+expect_stderr_line "relative path is taken from the directory of the file that names it" \
+	"the message says where a relative path is taken from"
+mkdir -p "$TMPD/where/course/models"
+cp "$top_srcdir/lessons/models/head-on-t1.ini" "$TMPD/where/course/models/"
+(cd "$TMPD/where" && "$TORSOLAB" lesson course/l.txt --print) >"$TMPD/out" 2>"$TMPD/err"
+status=$?
+expect_status 0 "the same lesson with its model beside it"
+printf '@lesson Bare\n@model head-on-t1\nf = {f(1):.4f} Hz\n' >"$TMPD/where/bare.txt"
+run lesson "$TMPD/where/bare.txt" --eval 'f(1)'
+expect_status 0 "@model head-on-t1: a course model by name"
+bare=$(cat "$TMPD/out")
+run lesson 1 --eval 'f(1)'
+checks=$((checks + 1))
+[ -n "$bare" ] && [ "$bare" = "$(cat "$TMPD/out")" ] ||
+	fail "@model head-on-t1 gives f(1) $bare, lesson 1 (models/head-on-t1.ini) $(cat "$TMPD/out")"
+awk '/^\.SH EXAMPLE/ { on = 1; next } on && /^\.EX/ { ex = 1; next } ex && /^\.EE/ { exit }
+	ex { gsub(/\\-/, "-"); print }' "$top_srcdir/man/torsolab-lessons.7.in" >"$TMPD/example.txt"
+checks=$((checks + 1))
+grep -q '^@lesson' "$TMPD/example.txt" || fail "no EXAMPLE lesson cut from torsolab-lessons(7)"
+run lesson --check "$TMPD/example.txt"
+expect_status 0 "torsolab-lessons(7)'s EXAMPLE, copied anywhere, passes --check"
+
 # --- every shipped lesson fits 80 columns: the printed lines (its text, the
 # preformatted formulas and tables, the rule, the hints) are at most 78
 # characters, so the application's text panel (78 cells wide at 80 columns

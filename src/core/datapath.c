@@ -128,9 +128,18 @@ tl_data_find(const char *kind, const char *name, const char *base, char *out, si
 		return tl_error_set(err, TL_ERR_NOTFOUND, "empty %s name", kind);
 	if (strchr(name, '/') != NULL) {
 		if (base && *base && name[0] != '/') {
+			/* relative to the file that names it, and only there: the same
+			 * lesson or model must not read another file when it is run
+			 * from another directory */
 			int w = snprintf(out, size, "%s/%s", base, name);
-			if (w > 0 && (size_t)w < size && is_file(out))
-				return TL_OK;
+			if (w <= 0 || (size_t)w >= size)
+				return tl_error_set(err, TL_ERR_RANGE, "%s: path too long", name);
+			if (!is_file(out))
+				return tl_error_set(err, TL_ERR_NOTFOUND,
+						    "%s: no such file (a relative path is taken from "
+						    "the directory of the file that names it: %s)",
+						    name, base);
+			return TL_OK;
 		}
 		if ((size_t)snprintf(out, size, "%s", name) >= size)
 			return tl_error_set(err, TL_ERR_RANGE, "%s: path too long", name);

@@ -5,9 +5,11 @@
  * A bare name ("seated-torso", "seated-torso.ini") is looked up in KIND/
  * under, in order: $TORSOLAB_DATADIR, the installed data directory
  * (pkgdatadir, fixed by configure), and the source tree's data/ (so an
- * uninstalled build works).  A name with a '/' is a path and is used as is.
- * A relative `base` directory, when given, is searched first (a model's own
- * directory for the targets it names).  Lessons live in the source tree's
+ * uninstalled build works).  A name with a '/' is a path and is used as is;
+ * with a `base` directory (the directory of the file that names it: a
+ * model's for the targets it names, a lesson's for its model) a relative
+ * one is taken from base alone, never from the current directory.  A bare
+ * name is looked up in base first, then as above.  Lessons live in the source tree's
  * top-level lessons/ (not data/lessons/), which is searched last for them.
  */
 #ifndef TL_DATAPATH_H

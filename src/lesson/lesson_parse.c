@@ -102,6 +102,24 @@ load_model(lparser *p, const char *name)
 	if (p->have_model)
 		return lesson_parse_error(p, TL_ERR_SYNTAX, "a second @model");
 	st = tl_data_find("models", name, l->dir, l->model_path, sizeof l->model_path, &e2);
+	if (st == TL_ERR_NOTFOUND && strchr(name, '/') == NULL) {
+		/* a bare name may also be one of the course's own models (lessons/models/),
+		 * so a lesson written anywhere can use them: @model head-on-t1 */
+		char course[TL_PATH_MAX], own[TL_PATH_MAX + 8];
+		tl_error e3;
+		if (tl_data_kind_dir("lessons", course, sizeof course, &e3) == TL_OK &&
+		    (size_t)snprintf(own, sizeof own, "%s/models", course) < sizeof own) {
+			if (tl_data_find("models", name, own, l->model_path, sizeof l->model_path, &e3) ==
+			    TL_OK)
+				st = TL_OK;
+			else {
+				char why[sizeof e2.text];
+				snprintf(why, sizeof why, "%s", e2.text);
+				tl_error_set(&e2, TL_ERR_NOTFOUND, "%.700s; nor in the course's %.200s",
+					     why, own);
+			}
+		}
+	}
 	if (st == TL_OK)
 		st = tl_model_read(l->model_path, &l->model_file, &e2);
 	if (st != TL_OK)
