@@ -5,7 +5,8 @@ ACLOCAL_AMFLAGS = -I m4
 AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir) \
 	-DTL_PKGDATADIR='"$(pkgdatadir)"' \
 	-DTL_SRCDATADIR='"$(abs_top_srcdir)/data"' \
-	-DTL_SRCLESSONSDIR='"$(abs_top_srcdir)/lessons"'
+	-DTL_SRCLESSONSDIR='"$(abs_top_srcdir)/lessons"' \
+	-DTL_BUILDDIR='"$(abs_top_builddir)"'
 AM_CFLAGS = $(WARN_CFLAGS) $(SAN_CFLAGS)
 AM_LDFLAGS = $(SAN_CFLAGS)
 

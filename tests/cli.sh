@@ -200,6 +200,33 @@ status=$?
 expect_status 0 "the model's targets beside it"
 expect_stdout "experiment: Kitazaki" "the targets beside the model are read"
 
+# a copy of the program outside its build tree (as an installed one is) never
+# reads the source tree's data/ or lessons/: it finds only what is installed
+mkdir -p "$TMPD/inst/bin" "$TMPD/inst/data"
+cp "$TORSOLAB" "$TMPD/inst/bin/torsolab"
+srcabs=$(cd "$top_srcdir" && pwd -P)
+(cd "$TMPD" && TORSOLAB_DATADIR="$TMPD/inst/data" "$TMPD/inst/bin/torsolab" modes) \
+	>"$TMPD/out" 2>"$TMPD/err"
+checks=$((checks + 1))
+grep -q "$srcabs/data\|$srcabs/lessons" "$TMPD/out" "$TMPD/err" &&
+	fail "a copy outside the build tree read or searched the source tree: $(cat "$TMPD/err" | head -c 300)"
+(cd "$TMPD" && TORSOLAB_DATADIR="$TMPD/inst/data" "$TMPD/inst/bin/torsolab" lesson) \
+	>"$TMPD/out" 2>"$TMPD/err"
+checks=$((checks + 1))
+grep -q "$srcabs/lessons" "$TMPD/out" "$TMPD/err" &&
+	fail "a copy outside the build tree lists the source tree's lessons: $(head -c 300 "$TMPD/out")"
+# and where each looks for a name that is nowhere: the build tree's program
+# lists the source tree's data/models, the copy does not
+(unset TORSOLAB_DATADIR; "$TORSOLAB" modes -m no-such-model) >"$TMPD/out" 2>"$TMPD/err"
+status=$?
+expect_status 66 "modes -m no-such-model"
+expect_stderr_line "$srcabs/data/models" "the uninstalled program searches the source tree's data"
+(unset TORSOLAB_DATADIR; cd "$TMPD" && "$TMPD/inst/bin/torsolab" modes -m no-such-model) \
+	>"$TMPD/out" 2>"$TMPD/err"
+checks=$((checks + 1))
+grep -q "looked in" "$TMPD/err" && ! grep -q "$srcabs/data" "$TMPD/err" ||
+	fail "the copy outside the build tree: $(head -c 300 "$TMPD/err")"
+
 # not a terminal: torsolab alone prints the modes and a hint
 "$TORSOLAB" </dev/null >"$TMPD/out" 2>"$TMPD/err"
 status=$?

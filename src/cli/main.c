@@ -303,7 +303,8 @@ print_overview(FILE *fp)
 		"  -V, --version  show the version and exit\n"
 		"\n"
 		"'torsolab help SUBCOMMAND' describes one subcommand.  Files: torsolab-model(5).\n"
-		"Environment: TORSOLAB_DATADIR overrides where shipped data are found.\n");
+		"Environment: TORSOLAB_DATADIR is searched for shipped data before the\n"
+		"installed ones (torsolab(1), ENVIRONMENT).\n");
 }
 
 static void

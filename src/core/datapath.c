@@ -4,10 +4,12 @@
 #include "config.h"
 #include "datapath.h"
 
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #ifndef TL_PKGDATADIR
 #define TL_PKGDATADIR "/usr/local/share/torsolab"
@@ -17,6 +19,9 @@
 #endif
 #ifndef TL_SRCLESSONSDIR
 #define TL_SRCLESSONSDIR ""
+#endif
+#ifndef TL_BUILDDIR
+#define TL_BUILDDIR ""
 #endif
 
 /* Bytes of the "looked in" list of a not-found message. */
@@ -38,6 +43,38 @@ is_file(const char *p)
 	return stat(p, &st) == 0 && S_ISREG(st.st_mode);
 }
 
+/*
+ * 1 when this program runs from the build tree (its executable under
+ * TL_BUILDDIR: ./src/torsolab, the tests), the only case in which the
+ * source tree's data/ and lessons/ are searched.  An installed copy must
+ * not read them: they may have changed or gone since, or another user may
+ * have put files where the build tree was.  Linux's /proc/self/exe; where
+ * it cannot be read, the program counts as installed.
+ */
+static int
+running_uninstalled(void)
+{
+	static int known = 0, uninstalled = 0;
+
+	if (!known) {
+		char exe[PATH_MAX], build[PATH_MAX];
+		ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+		known = 1;
+		if (n > 0 && TL_BUILDDIR[0] != '\0' && realpath(TL_BUILDDIR, build) != NULL) {
+			size_t b = strlen(build);
+			exe[n] = '\0';
+			uninstalled = strncmp(exe, build, b) == 0 && exe[b] == '/';
+		}
+	}
+	return uninstalled;
+}
+
+static const char *
+source_dir(const char *dir)
+{
+	return running_uninstalled() ? dir : "";
+}
+
 int
 tl_data_dirs(const char **dirs, int max)
 {
@@ -46,7 +83,7 @@ tl_data_dirs(const char **dirs, int max)
 
 	cand[0] = getenv("TORSOLAB_DATADIR");
 	cand[1] = TL_PKGDATADIR;
-	cand[2] = TL_SRCDATADIR;
+	cand[2] = source_dir(TL_SRCDATADIR);
 	for (int i = 0; i < 3 && n < max; i++) {
 		int seen = 0;
 		if (!cand[i] || !*cand[i])
@@ -110,7 +147,7 @@ search(const char *kind, const char *name,
 		if (used >= wsize)
 			used = wsize - 1;
 	}
-	if (strcmp(kind, "lessons") == 0 && TL_SRCLESSONSDIR[0] != '\0') {
+	if (strcmp(kind, "lessons") == 0 && source_dir(TL_SRCLESSONSDIR)[0] != '\0') {
 		if (probe(TL_SRCLESSONSDIR, NULL, name, out, size))
 			return 1;
 		snprintf(where + used, used < wsize ? wsize - used : 0, ", %s", TL_SRCLESSONSDIR);

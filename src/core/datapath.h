@@ -4,8 +4,9 @@
  *
  * A bare name ("seated-torso", "seated-torso.ini") is looked up in KIND/
  * under, in order: $TORSOLAB_DATADIR, the installed data directory
- * (pkgdatadir, fixed by configure), and the source tree's data/ (so an
- * uninstalled build works).  A name with a '/' is a path and is used as is;
+ * (pkgdatadir, fixed by configure), and, only when the program runs from
+ * its build tree, the source tree's data/ (so an uninstalled build works;
+ * an installed copy never reads the tree it was built from).  A name with a '/' is a path and is used as is;
  * with a `base` directory (the directory of the file that names it: a
  * model's for the targets it names, a lesson's for its model) a relative
  * one is taken from base alone, never from the current directory.  A bare
