@@ -136,6 +136,44 @@ cmp -s "$MODEL" "$TMPD/other.ini" || fail "n to 'Replace it?' changed the other 
 keys q y
 expect_screen "rc=0" "quit"
 
+# the shipped model (in the data directory, every user's default) is not
+# saved over by s and Enter: s offers its name in the current directory, and
+# typing the shipped file's own path asks first; ~/ is the home directory
+mkdir -p "$TMPD/work"
+keys "cd '$TMPD/work'" Enter
+cp "$MODEL" "$TMPD/shipped-before.ini"
+start_app
+expect_screen "jnt segment" "start on the shipped model"
+keys +
+expect_screen "S2.stiffness 2000 -> 2020" "an edit of the shipped model"
+keys s
+expect_screen "Save to: seated-torso.ini" "s offers the shipped model's name here, not its path"
+keys Enter
+expect_screen "saved seated-torso.ini" "saved in the current directory"
+checks=$((checks + 1))
+grep -q '^stiffness = 2020 ' "$TMPD/work/seated-torso.ini" 2>/dev/null ||
+	fail "the copy in the current directory lacks k(S2) = 2020"
+checks=$((checks + 1))
+cmp -s "$MODEL" "$TMPD/shipped-before.ini" || fail "s and Enter changed the shipped model"
+keys +
+expect_screen "S2.stiffness 2020 -> 2040" "a second edit"
+keys s C-u
+type_text "$MODEL"
+keys Enter
+expect_screen "every user's default.  Replace it?" "the shipped file's own path asks first"
+keys n
+checks=$((checks + 1))
+cmp -s "$MODEL" "$TMPD/shipped-before.ini" || fail "n kept the shipped model, yet it changed"
+keys s C-u
+type_text "~/home-copy.ini"
+keys Enter
+expect_screen "saved $TMPD/home/home-copy.ini" "~/ is the home directory"
+checks=$((checks + 1))
+grep -q '^stiffness = 2040.2 ' "$TMPD/home/home-copy.ini" 2>/dev/null ||
+	fail "~/home-copy.ini lacks k(S2) = 2040.2"
+keys q
+expect_screen "rc=0" "quit after saving"
+
 # SIGTERM with only a seat edit: the recovery file keeps the seat's edits
 # too (its file and the values changed); the next start puts them back
 rm -f "$RECOVERY"

@@ -193,6 +193,35 @@ tl_data_find(const char *kind, const char *name, const char *base, char *out, si
 			    where);
 }
 
+/* 1 when the real path of file lies below the real path of dir. */
+static int
+inside(const char *file_real, const char *dir)
+{
+	char d[PATH_MAX];
+	size_t n;
+
+	if (dir == NULL || dir[0] == '\0' || realpath(dir, d) == NULL)
+		return 0;
+	n = strlen(d);
+	return strncmp(file_real, d, n) == 0 && (file_real[n] == '/' || n == 1);
+}
+
+int
+tl_data_is_shipped(const char *path)
+{
+	const char *dirs[3];
+	char real[PATH_MAX];
+	int n;
+
+	if (path == NULL || path[0] == '\0' || realpath(path, real) == NULL)
+		return 0;
+	n = tl_data_dirs(dirs, 3);
+	for (int i = 0; i < n; i++)
+		if (inside(real, dirs[i]))
+			return 1;
+	return inside(real, source_dir(TL_SRCLESSONSDIR));
+}
+
 tl_status
 tl_data_kind_dir(const char *kind, char *out, size_t size, tl_error *err)
 {

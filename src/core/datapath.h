@@ -38,6 +38,14 @@ tl_status tl_data_find(const char *kind, const char *name, const char *base, cha
 tl_status tl_data_kind_dir(const char *kind, char *out, size_t size, tl_error *err);
 
 /*
+ * 1 when the file at path lies inside a directory of shipped data (one of
+ * tl_data_dirs, or the source tree's lessons/ when searched): a file every
+ * user of the installation reads as a default, which the application does
+ * not save over without asking.  0 otherwise, and when path does not exist.
+ */
+int tl_data_is_shipped(const char *path);
+
+/*
  * The directories searched, in order, NULL-terminated list written to dirs
  * (at most max entries).  Returns the count.
  */

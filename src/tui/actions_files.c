@@ -8,6 +8,7 @@
 #include "figjob.h"
 #include "files.h"
 #include "view.h"
+#include "../core/datapath.h"
 #include "../core/fileio.h"
 #include "../core/seat_write.h"
 #include "../plot/canvas.h"
@@ -15,6 +16,7 @@
 
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define CTRL(c) ((c) & 0x1f)
@@ -42,25 +44,39 @@ tui_act_open(tui_app *app, int key)
 	return TUI_REDRAW;
 }
 
+/* The last part of path (path itself when it has no '/'). */
+static const char *
+base_name(const char *path)
+{
+	const char *slash = strrchr(path, '/');
+
+	return slash ? slash + 1 : path;
+}
+
 unsigned
 tui_act_save(tui_app *app, int key)
 {
-	char def[TL_NAME_MAX + 16];
+	char def[TL_PATH_MAX];
 
 	(void)key;
-	/* a lesson's model is not the student's file: a name of its own in the current directory */
+	/* a lesson's model is not the student's file: a name of its own in the current
+	 * directory; nor is a shipped model (every user's default): its name, here */
 	if (tui_course_active(app))
 		snprintf(def, sizeof def, "%s-model.ini", app->course.name);
+	else if (app->model.path[0] && tl_data_is_shipped(app->model.path))
+		snprintf(def, sizeof def, "%s", base_name(app->model.path));
+	else if (app->model.path[0])
+		snprintf(def, sizeof def, "%s", app->model.path);
 	else
 		snprintf(def, sizeof def, "model.ini");
-	tui_input_start(app, TUI_IN_SAVE, "Save to:", app->model.path[0] ? app->model.path : def);
+	tui_input_start(app, TUI_IN_SAVE, "Save to:", def);
 	return TUI_REDRAW;
 }
 
 unsigned
 tui_act_save_seat(tui_app *app, int key)
 {
-	char def[TL_NAME_MAX + 16];
+	char def[TL_PATH_MAX];
 
 	(void)key;
 	if (!app->have_seat) {
@@ -69,11 +85,13 @@ tui_act_save_seat(tui_app *app, int key)
 	}
 	if (tui_course_active(app) && app->course.has_seat)
 		snprintf(def, sizeof def, "%s-seat.ini", app->course.name);
+	else if (app->seat.path[0] && tl_data_is_shipped(app->seat.path))
+		snprintf(def, sizeof def, "%s", base_name(app->seat.path));
+	else if (app->seat.path[0])
+		snprintf(def, sizeof def, "%s", app->seat.path);
 	else
 		snprintf(def, sizeof def, "seat.ini");
-	tui_input_start(app, TUI_IN_SAVE_SEAT, "Save the seat to:",
-		    app->seat.path[0] && !(tui_course_active(app) && app->course.has_seat)
-			    ? app->seat.path : def);
+	tui_input_start(app, TUI_IN_SAVE_SEAT, "Save the seat to:", def);
 	return TUI_REDRAW;
 }
 
@@ -204,6 +222,15 @@ tui_act_in_accept(tui_app *app, int key)
 		while (e > text && e[-1] == ' ')
 			*--e = '\0';
 	}
+	/* a file name's ~/ is the home directory, as a shell would read it */
+	if (in->purpose != TUI_IN_VALUE && in->purpose != TUI_IN_GRAVITY &&
+	    in->purpose != TUI_IN_SEAT && strncmp(text, "~/", 2) == 0) {
+		const char *home = getenv("HOME");
+		char full[TUI_INPUT_MAX];
+		if (home && home[0] == '/' &&
+		    (size_t)snprintf(full, sizeof full, "%s%s", home, text + 1) < sizeof full)
+			snprintf(text, sizeof text, "%s", full);
+	}
 	switch (in->purpose) {
 	case TUI_IN_VALUE: {
 		const tui_column *col = &app->cols[app->col];
@@ -256,6 +283,13 @@ tui_act_in_accept(tui_app *app, int key)
 			return TUI_REDRAW;
 		}
 		in->active = 0;
+		/* a shipped file is every user's default: asked, even when it was opened */
+		if (tl_data_is_shipped(text)) {
+			tui_ask_question(app, TUI_ASK_OVERWRITE, text,
+				"%.300s is shipped data, every user's default.  Replace it?  y: replace  "
+				"n: keep it", text);
+			return TUI_REDRAW;
+		}
 		/* the file the model was opened from (or last saved to) is replaced without asking */
 		if (tl_file_same(text, app->model.path))
 			return save_to(app, text, 1);
@@ -270,6 +304,12 @@ tui_act_in_accept(tui_app *app, int key)
 			return TUI_REDRAW;
 		}
 		in->active = 0;
+		if (tl_data_is_shipped(text)) {
+			tui_ask_question(app, TUI_ASK_OVERWRITE_SEAT, text,
+				"%.300s is shipped data, every user's default.  Replace it with the "
+				"seat?  y: replace  n: keep it", text);
+			return TUI_REDRAW;
+		}
 		/* the seat's own file (not a lesson's seat: that is saved to a file of the student's) */
 		if (!(tui_course_active(app) && app->course.has_seat) &&
 		    tl_file_same(text, app->seat.path))

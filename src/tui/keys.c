@@ -105,8 +105,9 @@ const tui_key tui_keys[] = {
 	{ { 'o' }, "o", "Open a model file (asks first when there are unsaved edits).", NULL, NULL, 0,
 	  MAIN, 0, tui_act_open },
 	{ { 's', CTRL('s') }, "s", "Save the model (written atomically; asks before replacing a file other than the "
-	  "one it was opened from or last saved to; an edited value's comment becomes "
-	  "'edited (the file had OLD)').",
+	  "one it was opened from or last saved to, and before replacing shipped data: a "
+	  "shipped model is offered under its name in the current directory; ~/ is the home "
+	  "directory; an edited value's comment becomes 'edited (the file had OLD)').",
 	  "s", "save", 2, MAIN, 0, tui_act_save },
 	/* everywhere */
 	{ { '?', KEY_F(1) }, "?, F1", "Show this list of keys.", "?", "help", 1, SCREENS & ~HELP, 0,
