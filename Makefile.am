@@ -230,7 +230,7 @@ dist_lessonmodels_DATA = \
 ## ---------------------------------------------------------------
 MAN_IN = man/torsolab.1.in man/torsolab-model.5.in man/torsolab-lessons.7.in
 man_MANS = man/torsolab.1 man/torsolab-model.5 man/torsolab-lessons.7
-EXTRA_DIST = $(MAN_IN) src/README .ci/run
+EXTRA_DIST = $(MAN_IN) src/README
 CLEANFILES = $(man_MANS)
 
 SUFFIXES = .in
@@ -238,6 +238,7 @@ man/%: $(srcdir)/man/%.in Makefile
 	$(AM_V_GEN)$(MKDIR_P) man && \
 	sed -e 's|@PACKAGE_VERSION[@]|$(PACKAGE_VERSION)|g' \
 	    -e 's|@pkgdatadir[@]|$(pkgdatadir)|g' \
+	    -e 's|@docdir[@]|$(docdir)|g' \
 	    $< > $@.tmp && mv $@.tmp $@
 
 ## ---------------------------------------------------------------
@@ -549,9 +550,18 @@ FIGURES = doc/figures/modes.png doc/figures/frf.png doc/figures/impact.png \
 ## the calibration study's figures (doc/impact-comparison.md): from a 10^4-run
 ## study, scripts/abc-figures.sh, not remade by `make figures` (11 to 19 minutes here)
 STUDY_FIGURES = doc/figures/abc-sobol.png doc/figures/abc-accept.png
-EXTRA_DIST += $(FIGURES) $(STUDY_FIGURES) doc/figures/capture.sh \
-	doc/design.md doc/sources.md doc/impact-comparison.md doc/studies.md \
-	scripts/sweep-slurm.sh scripts/abc-figures.sh
+EXTRA_DIST += doc/figures/capture.sh scripts/abc-figures.sh
+## The documentation installed as it lies in the source tree (README.md
+## beside doc/, figures in doc/figures/), so its relative links, and the
+## seat files' and man pages' "doc/sources.md", hold in $(docdir) too;
+## the Slurm recipe with the study guide that explains it.
+dist_doc_DATA = README.md
+docdocdir = $(docdir)/doc
+dist_docdoc_DATA = doc/design.md doc/sources.md doc/impact-comparison.md doc/studies.md
+docfiguresdir = $(docdir)/doc/figures
+dist_docfigures_DATA = $(FIGURES) $(STUDY_FIGURES)
+docscriptsdir = $(docdir)/scripts
+dist_docscripts_DATA = scripts/sweep-slurm.sh
 figures: src/torsolab
 	$(MKDIR_P) $(srcdir)/doc/figures
 	TORSOLAB_DATADIR='$(abs_top_srcdir)/data' src/torsolab plot modes --force \
