@@ -471,6 +471,10 @@ checks=$((checks + 1))
 grep -q '^@lesson' "$TMPD/example.txt" || fail "no EXAMPLE lesson cut from torsolab-lessons(7)"
 run lesson --check "$TMPD/example.txt"
 expect_status 0 "torsolab-lessons(7)'s EXAMPLE, copied anywhere, passes --check"
+# a bare name that is a file in the current directory is that file (as for -m)
+(cd "$TMPD" && "$TORSOLAB" lesson --check example.txt) >"$TMPD/out" 2>"$TMPD/err"
+status=$?
+expect_status 0 "lesson --check example.txt in its directory, without ./"
 
 # --- every shipped lesson fits 80 columns: the printed lines (its text, the
 # preformatted formulas and tables, the rule, the hints) are at most 78

@@ -348,9 +348,10 @@ tl_status tl_lesson_dir(char *out, size_t size, tl_error *err);
 int tl_lesson_list(const char *dir, tl_lesson_entry *out, int max, tl_error *err);
 
 /*
- * Resolve a lesson named on the command line: a path (with '/'), a number
- * (3 -> the lesson whose file name starts with 03- or 3-), or a name
- * ("pendulum" or "01-pendulum", with or without .txt).
+ * Resolve a lesson named on the command line: a path (with '/'), a file
+ * of that name in the current directory (unless the name is a number), a
+ * number (3 -> the lesson whose file name starts with 03- or 3-), or a
+ * name of the course ("pendulum" or "01-pendulum", with or without .txt).
  */
 tl_status tl_lesson_find(const char *spec, char *path, size_t size, tl_error *err);
 

@@ -110,11 +110,17 @@ tl_lesson_find(const char *spec, char *path, size_t size, tl_error *err)
 {
 	char dir[TL_PATH_MAX], want[TL_NAME_MAX];
 	tl_lesson_entry list[128];
+	struct stat sb;
 	int n, number = -1;
 	size_t len;
 	tl_status st;
 
-	if (strchr(spec, '/') != NULL) {
+	/* a path; or, as for models and seats (torsolab(1), ENVIRONMENT), a bare
+	 * name that is a file in the current directory -- but not a number,
+	 * which names a lesson of the course */
+	if (strchr(spec, '/') != NULL ||
+	    (spec[strspn(spec, "0123456789")] != '\0' && stat(spec, &sb) == 0 &&
+	     S_ISREG(sb.st_mode))) {
 		if ((size_t)snprintf(path, size, "%s", spec) >= size)
 			return tl_error_set(err, TL_ERR_RANGE, "%s: path too long", spec);
 		return TL_OK;
