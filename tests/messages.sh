@@ -75,16 +75,19 @@ sed 's/^locked *= *no/locked = yes/' "$TMPD/head.ini" >"$TMPD/locked.ini"
 run modes -m "$TMPD/locked.ini"
 expect_status 65 "every joint locked"
 expect_stderr_line "locked.ini:20: every joint is locked" "every joint locked: FILE:LINE"
+# the lines of the head restraint's height and backset in the shipped seat
+hline=$(grep -n '^height = 0.80 ' "$top_srcdir/data/seats/paper-seat.ini" | cut -d: -f1)
+bline=$(grep -n '^backset = 0.063 ' "$top_srcdir/data/seats/paper-seat.ini" | cut -d: -f1)
 sed 's/^height = 0.80 /height = 0.30 /' "$top_srcdir/data/seats/paper-seat.ini" >"$TMPD/lowhr.ini"
 run impact --seat "$TMPD/lowhr.ini"
 expect_status 65 "a head restraint below the head"
-expect_stderr_line "lowhr.ini:145: [head_restraint]: its top (height 0.3 m) is below the back of the head" \
+expect_stderr_line "lowhr.ini:$hline: [head_restraint]: its top (height 0.3 m) is below the back of the head" \
 	"head-restraint geometry: FILE:LINE"
 # far back, the tilted face's top falls below the head too: the message names the backset's line
 sed 's/^backset = 0.063 /backset = 0.3 /' "$top_srcdir/data/seats/paper-seat.ini" >"$TMPD/farhr.ini"
 run impact --seat "$TMPD/farhr.ini"
 expect_status 65 "a head restraint far behind the head"
-expect_stderr_line "farhr.ini:145: [head_restraint]: its top (height 0.8 m) is below the back of the head with the pad at backset 0.3 m, line 146" \
+expect_stderr_line "farhr.ini:$hline: [head_restraint]: its top (height 0.8 m) is below the back of the head with the pad at backset 0.3 m, line $bline" \
 	"head-restraint geometry: the backset named"
 
 # --- an unknown pulse shape is bad data in the file, not a missing file ---
