@@ -538,6 +538,14 @@ installcheck-local:
 	grep -q 'Lessons in $(DESTDIR)$(pkgdatadir)/lessons:' installcheck.out || \
 	grep -q 'Lessons in $(pkgdatadir)/lessons:' installcheck.out
 	env -u TORSOLAB_DATADIR $(DESTDIR)$(bindir)/torsolab lesson --check > installcheck.out
+	env -u TORSOLAB_DATADIR $(DESTDIR)$(bindir)/torsolab modes -m no-such-model \
+		> installcheck.out 2>&1 || test $$? -eq 66
+	grep -q 'looked in' installcheck.out
+	if grep -q '$(abs_top_srcdir)' installcheck.out; then \
+		echo "the installed program searches the source tree: `cat installcheck.out`"; \
+		exit 1; fi
+	test -f $(DESTDIR)$(docdir)/doc/sources.md
+	test -f $(DESTDIR)$(docdir)/doc/figures/impact.png
 	rm -f installcheck.out
 
 ## ---------------------------------------------------------------
