@@ -208,23 +208,24 @@ srcabs=$(cd "$top_srcdir" && pwd -P)
 (cd "$TMPD" && TORSOLAB_DATADIR="$TMPD/inst/data" "$TMPD/inst/bin/torsolab" modes) \
 	>"$TMPD/out" 2>"$TMPD/err"
 checks=$((checks + 1))
-grep -q "$srcabs/data\|$srcabs/lessons" "$TMPD/out" "$TMPD/err" &&
+grep -q "$srcabs/data\|$srcabs/lessons\|$top_srcdir/data\|$top_srcdir/lessons" "$TMPD/out" "$TMPD/err" &&
 	fail "a copy outside the build tree read or searched the source tree: $(cat "$TMPD/err" | head -c 300)"
 (cd "$TMPD" && TORSOLAB_DATADIR="$TMPD/inst/data" "$TMPD/inst/bin/torsolab" lesson) \
 	>"$TMPD/out" 2>"$TMPD/err"
 checks=$((checks + 1))
-grep -q "$srcabs/lessons" "$TMPD/out" "$TMPD/err" &&
+grep -q "$srcabs/lessons\|$top_srcdir/lessons" "$TMPD/out" "$TMPD/err" &&
 	fail "a copy outside the build tree lists the source tree's lessons: $(head -c 300 "$TMPD/out")"
 # and where each looks for a name that is nowhere: the build tree's program
 # lists the source tree's data/models, the copy does not
 (unset TORSOLAB_DATADIR; "$TORSOLAB" modes -m no-such-model) >"$TMPD/out" 2>"$TMPD/err"
 status=$?
 expect_status 66 "modes -m no-such-model"
-expect_stderr_line "$srcabs/data/models" "the uninstalled program searches the source tree's data"
+# (the path as configure wrote it: in distcheck's VPATH build _build/sub/../..)
+expect_stderr_line "$top_srcdir/data/models" "the uninstalled program searches the source tree's data"
 (unset TORSOLAB_DATADIR; cd "$TMPD" && "$TMPD/inst/bin/torsolab" modes -m no-such-model) \
 	>"$TMPD/out" 2>"$TMPD/err"
 checks=$((checks + 1))
-grep -q "looked in" "$TMPD/err" && ! grep -q "$srcabs/data" "$TMPD/err" ||
+grep -q "looked in" "$TMPD/err" && ! grep -q "$srcabs/data\|$top_srcdir/data" "$TMPD/err" ||
 	fail "the copy outside the build tree: $(head -c 300 "$TMPD/err")"
 
 # not a terminal: torsolab alone prints the modes and a hint
