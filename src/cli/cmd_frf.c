@@ -72,7 +72,7 @@ cmd_frf(int argc, char **argv)
 		report_halfpower(stdout, &m, &a, fo.exc);
 		printf("\nApparent mass and transmissibility magnitudes, %s platform motion "
 		       "(every 1 Hz; --csv for all %d points with phase)\n",
-		       fo.exc == TL_EXCITE_Z ? "vertical" : "fore-aft", npts);
+		       tl_excitation_name(fo.exc), npts);
 		printf(" f [Hz]  |M_z| [kg] |M_x| [kg]");
 		for (int k = 0; k < np; k++)
 			printf(" %8.8s x", a.lin.point[pts[k]].name);

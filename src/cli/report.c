@@ -296,8 +296,7 @@ report_halfpower(FILE *fp, const tl_model *m, const tl_analysis *a, tl_excitatio
 		free(h);
 		return;
 	}
-	snprintf(label[0], sizeof label[0], "apparent mass, %s",
-		 exc == TL_EXCITE_X ? "fore-aft" : "vertical");
+	snprintf(label[0], sizeof label[0], "apparent mass, %s", tl_excitation_name(exc));
 	snprintf(label[1], sizeof label[1], "%s fore-aft transmissibility", a->lin.point[t1].name);
 	snprintf(label[2], sizeof label[2], "%s CG fore-aft transmissibility",
 		 a->lin.point[top_cg].name);
@@ -315,7 +314,7 @@ report_halfpower(FILE *fp, const tl_model *m, const tl_analysis *a, tl_excitatio
 		mag[k] = cabs(h[k]);
 	free(h);
 	fprintf(fp, "\nHalf-power (-3 dB) damping from FRF peaks, %s platform motion, "
-		    "%.2f-%.0f Hz\n", exc == TL_EXCITE_X ? "fore-aft" : "vertical", g.f0, g.f1);
+		    "%.2f-%.0f Hz\n", tl_excitation_name(exc), g.f0, g.f1);
 	fprintf(fp, " channel                                 peak [Hz]  zeta_hp   "
 		    "nearest mode: f_n   zeta\n");
 	for (int c = 0; c < NCH; c++) {

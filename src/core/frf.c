@@ -9,6 +9,12 @@
 #include <math.h>
 #include <string.h>
 
+const char *
+tl_excitation_name(tl_excitation exc)
+{
+	return exc == TL_EXCITE_X ? "fore-aft" : "vertical";
+}
+
 #define IDX(i, j, n) ((size_t)(j) * (size_t)(n) + (size_t)(i))
 
 /*

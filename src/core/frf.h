@@ -29,6 +29,9 @@ typedef enum tl_excitation {
 	TL_EXCITE_Z    /* vertical platform motion (Kitazaki's test) */
 } tl_excitation;
 
+/* "fore-aft" or "vertical", as the reports and figures name the motion. */
+const char *tl_excitation_name(tl_excitation exc);
+
 typedef struct tl_frf_value {
 	double f;                              /* Hz */
 	double complex mass_x, mass_z;         /* apparent mass F_x/a, F_z/a, kg */

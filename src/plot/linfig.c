@@ -308,7 +308,7 @@ tl_linfig_frf(const tl_analysis *a, const char *model_name, const tl_linfig_frf_
 	tl_frf_value v;
 	tl_figure *fig = NULL;
 	char title[TL_FIG_TEXT_MAX];
-	const char *dir = o->exc == TL_EXCITE_Z ? "vertical" : "fore-aft";
+	const char *dir = tl_excitation_name(o->exc);
 	tl_status st = TL_OK;
 
 	*out = NULL;

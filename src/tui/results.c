@@ -34,7 +34,7 @@ tui_channel_name(tui_channel ch, tl_excitation exc, const tl_model *m, char *tit
 	*unit = "";
 	switch (ch) {
 	case TUI_CH_MASS:
-		snprintf(title, tsize, "apparent mass, %s", exc == TL_EXCITE_Z ? "vertical" : "fore-aft");
+		snprintf(title, tsize, "apparent mass, %s", tl_excitation_name(exc));
 		*unit = "kg";
 		break;
 	case TUI_CH_T1_X:

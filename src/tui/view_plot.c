@@ -230,7 +230,7 @@ tui_view_frf(tui_app *app)
 	x = tui_putf(r, 0, 1, tui_attr(TUI_R_HEADER), "FRF: %s%s%s%s", title,
 		     unit[0] ? " [" : "", unit, unit[0] ? "]" : "");
 	x += tui_putf(r, 0, 1 + x, tui_attr(TUI_R_DIM), ", %s platform, f [Hz]",
-		      app->res.exc == TL_EXCITE_Z ? "vertical" : "fore-aft");
+		      tl_excitation_name(app->res.exc));
 	if (p->ntargets > 0)
 		tui_put(r, 0, 2 + x, tui_attr(TUI_R_MARKER), "| targets");
 	if (!app->res.frf_valid) {
