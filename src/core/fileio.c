@@ -99,6 +99,14 @@ new_file_mode(const char *path)
 	return 0644 & ~mask;
 }
 
+const char *
+tl_file_base_name(const char *path)
+{
+	const char *slash = strrchr(path, '/');
+
+	return slash ? slash + 1 : path;
+}
+
 int
 tl_file_stream(const char *path)
 {
@@ -345,7 +353,7 @@ int
 tl_file_remove_stale(const char *path, double min_age_s)
 {
 	char dir[PATH_MAX], full[PATH_MAX];
-	const char *slash = strrchr(path, '/'), *base = slash ? slash + 1 : path;
+	const char *slash = strrchr(path, '/'), *base = tl_file_base_name(path);
 	size_t dl = slash ? (size_t)(slash - path) : 0;
 	time_t now = time(NULL);
 	DIR *d;

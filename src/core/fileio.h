@@ -141,6 +141,9 @@ int tl_file_present(const char *path);
  */
 int tl_file_stream(const char *path);
 
+/* The last component of path: what follows its last '/', or path itself. */
+const char *tl_file_base_name(const char *path);
+
 /* 1 if a and b both exist and are the same file (device and inode), else 0. */
 int tl_file_same(const char *a, const char *b);
 

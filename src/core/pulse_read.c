@@ -406,10 +406,9 @@ tl_pulse_read(const char *path, tl_pulse *p, tl_error *err)
 	if (n >= sizeof p->path)
 		return tl_error_set(err, TL_ERR_RANGE, "%s: path too long", path);
 	if (n > 4 && strcasecmp(path + n - 4, ".csv") == 0) {
-		const char *slash = strrchr(path, '/');
 		st = read_csv(path, p, err);
 		if (st == TL_OK) {
-			snprintf(p->name, sizeof p->name, "%s", slash ? slash + 1 : path);
+			snprintf(p->name, sizeof p->name, "%s", tl_file_base_name(path));
 			snprintf(p->file, sizeof p->file, "%s", path);
 		}
 	} else {

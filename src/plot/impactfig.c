@@ -687,9 +687,8 @@ tl_history_read_csv(const char *path, const char *label, tl_history_data *d, tl_
 	if (label)
 		tl_fig_text(d->label, label);
 	else {
-		const char *base = strrchr(path, '/');
 		char *dot;
-		tl_fig_text(d->label, base ? base + 1 : path);
+		tl_fig_text(d->label, tl_file_base_name(path));
 		dot = strrchr(d->label, '.');
 		if (dot && dot != d->label)
 			*dot = '\0';

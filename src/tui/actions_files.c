@@ -44,15 +44,6 @@ tui_act_open(tui_app *app, int key)
 	return TUI_REDRAW;
 }
 
-/* The last part of path (path itself when it has no '/'). */
-static const char *
-base_name(const char *path)
-{
-	const char *slash = strrchr(path, '/');
-
-	return slash ? slash + 1 : path;
-}
-
 unsigned
 tui_act_save(tui_app *app, int key)
 {
@@ -64,7 +55,7 @@ tui_act_save(tui_app *app, int key)
 	if (tui_course_active(app))
 		snprintf(def, sizeof def, "%s-model.ini", app->course.name);
 	else if (app->model.path[0] && tl_data_is_shipped(app->model.path))
-		snprintf(def, sizeof def, "%s", base_name(app->model.path));
+		snprintf(def, sizeof def, "%s", tl_file_base_name(app->model.path));
 	else if (app->model.path[0])
 		snprintf(def, sizeof def, "%s", app->model.path);
 	else
@@ -86,7 +77,7 @@ tui_act_save_seat(tui_app *app, int key)
 	if (tui_course_active(app) && app->course.has_seat)
 		snprintf(def, sizeof def, "%s-seat.ini", app->course.name);
 	else if (app->seat.path[0] && tl_data_is_shipped(app->seat.path))
-		snprintf(def, sizeof def, "%s", base_name(app->seat.path));
+		snprintf(def, sizeof def, "%s", tl_file_base_name(app->seat.path));
 	else if (app->seat.path[0])
 		snprintf(def, sizeof def, "%s", app->seat.path);
 	else

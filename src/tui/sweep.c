@@ -33,11 +33,10 @@ tui_sweep_range(tl_range *r, double current, const tl_param *p, const tl_ranges 
 		const tl_range *g = &ranges->r[i];
 		if (g->file == r->file && g->nsections == 1 &&
 		    strcmp(g->section[0], r->section[0]) == 0 && strcmp(g->key[0], r->key[0]) == 0) {
-			const char *base = strrchr(ranges->path, '/');
 			r->low = g->low;
 			r->high = g->high;
 			r->scale = g->scale;
-			snprintf(from, size, "%s of %s", g->name, base ? base + 1 : ranges->path);
+			snprintf(from, size, "%s of %s", g->name, tl_file_base_name(ranges->path));
 			return TL_OK;
 		}
 	}

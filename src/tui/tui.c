@@ -40,11 +40,10 @@ offer_recovery(tui_app *app)
 		return;
 	}
 	if (tui_course_recovery_lesson(path, lesson, sizeof lesson, &task)) {
-		const char *b = strrchr(lesson, '/');
 		tui_ask_question(app, TUI_ASK_RECOVER, path,
 			"Your work in lesson %.200s (task %d) was kept when torsolab was interrupted "
 			"(%s).  Go back to it?  y: load it  n: delete it  Esc: decide at the next start",
-			b ? b + 1 : lesson, task, when[0] ? when : "an earlier session");
+			tl_file_base_name(lesson), task, when[0] ? when : "an earlier session");
 		return;
 	}
 	tui_ask_question(app, TUI_ASK_RECOVER, path,

@@ -5,6 +5,7 @@
  */
 #include "config.h"
 #include "view.h"
+#include "../core/fileio.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -156,13 +157,6 @@ tui_fmt_num(char *buf, size_t size, double v, int width)
 
 /* ---- title bar -------------------------------------------------------------- */
 
-static const char *
-base_name(const char *path)
-{
-	const char *s = strrchr(path, '/');
-	return s ? s + 1 : path;
-}
-
 void
 tui_view_title(tui_app *app)
 {
@@ -206,7 +200,7 @@ tui_view_title(tui_app *app)
 		}
 		return;
 	}
-	x += tui_putf(r, 0, x, t, "%s %s", sep, m->path[0] ? base_name(m->path) : "(new model)");
+	x += tui_putf(r, 0, x, t, "%s %s", sep, m->path[0] ? tl_file_base_name(m->path) : "(new model)");
 	if (tui_app_modified(app))
 		x += tui_put(r, 0, x, t | A_BOLD, " [modified]");
 	x += tui_putf(r, 0, x, t, " %s ", sep);

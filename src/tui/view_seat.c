@@ -8,6 +8,7 @@
  */
 #include "config.h"
 #include "view.h"
+#include "../core/fileio.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -33,11 +34,10 @@ tui_view_seat(tui_app *app)
 	{
 		/* the seat file's name, or the lesson's: `s` saves it (keys.c) */
 		char line[sizeof app->seat.name + TL_PATH_MAX + 64];
-		const char *slash = strrchr(app->seat.path, '/');
 		if (lesson && app->course.has_seat)
 			snprintf(line, sizeof line, "The lesson's seat: %s", app->seat.name);
 		else
-			snprintf(line, sizeof line, "Seat %s: %s", slash ? slash + 1 : app->seat.path,
+			snprintf(line, sizeof line, "Seat %s: %s", tl_file_base_name(app->seat.path),
 				 app->seat.name);
 		tui_put_cut(r, 0, 1, head, line, r->w - 1, tui_sym(app, TUI_SYM_MORE));
 	}
