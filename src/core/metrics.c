@@ -364,11 +364,12 @@ compute(const tl_impact *w, int raw, tl_impact_metrics *m, tl_error *err)
 	/* the pulse's size: the floor of a T1 peak that is a response to it */
 	{
 		int c = tl_impact_find_channel(w, "sled_ax");
+		tl_error e2;
 		pulse_peak = 0;
 		if (c >= 0) {
 			column(w, c, a);
-			for (int i = 0; i < ns; i++)
-				pulse_peak = fmax(pulse_peak, fabs(a[i]));
+			if (tl_crit_extrema(a, (size_t)ns, dt, &e, &e2) == TL_OK)
+				pulse_peak = fmax(e.max, -e.min);
 		}
 	}
 	if (HAVE("t1_ax") && (st = GET("t1_ax", t1)) == TL_OK)

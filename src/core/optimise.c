@@ -373,8 +373,7 @@ tl_optimise(const tl_opt_problem *p, tl_opt_result *r, tl_error *err)
 	s.mu = TL_OPT_MU0;
 	for (int i = 0; i < p->n; i++) {
 		double x0 = p->x0[i] < p->lo[i] ? p->lo[i] : p->x0[i] > p->hi[i] ? p->hi[i] : p->x0[i];
-		u[i] = value_unit(p, i, x0);
-		u[i] = u[i] < 0 ? 0 : u[i] > 1 ? 1 : u[i];
+		u[i] = value_unit(p, i, x0);   /* in [0, 1]: lo and hi map to 0 and 1 exactly */
 	}
 	/* the start first, as given (clamped): its metric is the scale, and a start that
 	 * fails is an error */

@@ -265,14 +265,11 @@ tl_study_build(tl_study *s, tl_error *err)
 				int l = (int)(rest % v->levels);
 				rest /= v->levels;
 				s->x[(size_t)r * k + i] =
-					l == v->levels - 1 ? v->range.high
-					: v->range.scale == TL_SCALE_LOG
-						? round_sig15(tl_scale_at(TL_SCALE_LOG, v->range.low,
+					l == v->levels - 1
+						? v->range.high
+						: round_sig15(tl_scale_at(v->range.scale, v->range.low,
 									  v->range.high,
-									  (double)l / (v->levels - 1)))
-						: round_sig15(v->range.low +
-							      l * (v->range.high - v->range.low) /
-								      (v->levels - 1));
+									  (double)l / (v->levels - 1)));
 			}
 		}
 		s->nruns = nruns;
