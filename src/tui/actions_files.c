@@ -214,8 +214,9 @@ tui_act_in_accept(tui_app *app, int key)
 			*--e = '\0';
 	}
 	/* a file name's ~/ is the home directory, as a shell would read it */
-	if (in->purpose != TUI_IN_VALUE && in->purpose != TUI_IN_GRAVITY &&
-	    in->purpose != TUI_IN_SEAT && strncmp(text, "~/", 2) == 0) {
+	if ((in->purpose == TUI_IN_OPEN || in->purpose == TUI_IN_SAVE ||
+	     in->purpose == TUI_IN_SAVE_SEAT || in->purpose == TUI_IN_SWEEP_CSV) &&
+	    strncmp(text, "~/", 2) == 0) {
 		const char *home = getenv("HOME");
 		char full[TUI_INPUT_MAX];
 		if (home && home[0] == '/' &&
