@@ -52,6 +52,19 @@ start_run(const tl_lesson *l, tl_model *m)
 	return run;
 }
 
+/* The same, with task 1 begun and the state analysed: the student at the first task. */
+static tl_lesson_run *
+start_first_task(const tl_lesson *l, tl_model *m)
+{
+	tl_lesson_run *run = start_run(l, m);
+	tl_error err;
+
+	CHECK(tl_lesson_begin_task(run, 0, m, TL_GRAVITY_MODEL, &err) == TL_OK, "task 1 begun: %s",
+	      err.text);
+	tl_lesson_update(run, m, TL_GRAVITY_MODEL);
+	return run;
+}
+
 /* Closed form of the pendulum for model m (one upright segment, CG on the axis). */
 static double
 pendulum_f(const tl_model *m)
@@ -785,9 +798,7 @@ test_withheld_goals(void)
 	CHECK(l != NULL, "prediction lesson: %s", l ? "" : err.text);
 	if (l == NULL)
 		return;
-	run = start_run(l, &m);
-	tl_lesson_begin_task(run, 0, &m, TL_GRAVITY_MODEL, &err);
-	tl_lesson_update(run, &m, TL_GRAVITY_MODEL);
+	run = start_first_task(l, &m);
 	m0 = m;
 	tl_lesson_check(run, &res);
 	CHECK(strcmp(res.feedback, "no: f(1) is 1.362, wanted: hidden until you predict") == 0,
@@ -838,9 +849,7 @@ test_budget(void)
 	CHECK(l != NULL, "budget lesson: %s", l ? "" : err.text);
 	if (l == NULL)
 		return;
-	run = start_run(l, &m);
-	tl_lesson_begin_task(run, 0, &m, TL_GRAVITY_MODEL, &err);
-	tl_lesson_update(run, &m, TL_GRAVITY_MODEL);
+	run = start_first_task(l, &m);
 	m0 = m;
 	k0 = m.seg[0].k;
 	/* the stiffness the goal wants, from the reference solution */
