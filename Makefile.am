@@ -378,7 +378,7 @@ check_PROGRAMS += tests/test_tui
 tests_test_tui_SOURCES = tests/test_tui.c tests/check.h
 tests_test_tui_LDADD = $(TUI_LIBS)
 TESTS += tests/tui_keys.sh tests/tui.sh tests/tui_golden.sh tests/tui_lesson.sh tests/tui_robust.sh tests/tui_save.sh tests/tui_tasks.sh tests/tui_text.sh tests/tui_sweep.sh
-AM_TESTS_ENVIRONMENT += TORSOLAB_TMUX='$(TMUX)'; export TORSOLAB_TMUX;
+AM_TESTS_ENVIRONMENT += TORSOLAB_TMUX='$(TMUX_PROG)'; export TORSOLAB_TMUX;
 EXTRA_DIST += tests/tui_keys.sh tests/tui.sh tests/tui_golden.sh tests/tui_lesson.sh tests/tmux.sh \
 	tests/tui_robust.sh tests/tui_save.sh tests/tui_tasks.sh tests/tui_text.sh tests/tui_sweep.sh \
 	tests/data/tui-model.ini tests/data/tui-ident.ini tests/golden/start-80x24.txt tests/golden/lesson1-80x24.txt
@@ -517,7 +517,7 @@ bench: $(EXTRA_PROGRAMS)
 	TORSOLAB_DATADIR='$(abs_top_srcdir)/data' bench/bench_recompute
 	bench/bench_cfc
 	TORSOLAB_DATADIR='$(abs_top_srcdir)/data' bench/bench_tui
-	TORSOLAB='$(abs_top_builddir)/src/torsolab' TORSOLAB_TMUX='$(TMUX)' \
+	TORSOLAB='$(abs_top_builddir)/src/torsolab' TORSOLAB_TMUX='$(TMUX_PROG)' \
 		TORSOLAB_DATADIR='$(abs_top_srcdir)/data' $(SHELL) $(srcdir)/bench/tui_latency.sh
 	TORSOLAB_DATADIR='$(abs_top_srcdir)/data' bench/bench_identify
 	TORSOLAB_DATADIR='$(abs_top_srcdir)/data' bench/bench_lesson '$(abs_top_srcdir)/lessons'

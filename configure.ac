@@ -87,7 +87,10 @@ dnl ---------------------------------------------------------------
 dnl Run-time tools (not needed to build)
 dnl ---------------------------------------------------------------
 AC_PATH_PROG([GNUPLOT], [gnuplot], [])
-AC_PATH_PROG([TMUX], [tmux], [])
+# TMUX_PROG, not TMUX: inside a tmux session TMUX holds the session's socket,
+# and AC_PATH_PROG takes a variable already set as the user's choice of program
+AC_ARG_VAR([TMUX_PROG], [tmux program for the terminal tests])
+AC_PATH_PROG([TMUX_PROG], [tmux], [])
 AC_PATH_PROG([MANDOC], [mandoc], [])
 AC_PATH_PROG([GROFF], [groff], [])
 AC_PATH_PROGS([PYTHON3], [python3], [python3], [/usr/bin:$PATH])
@@ -110,5 +113,5 @@ AC_MSG_NOTICE([
     GSL:          $GSL_LIBS
     data dir:     ${datadir}/torsolab
     gnuplot:      ${GNUPLOT:-not found (needed at run time for figures only)}
-    tmux:         ${TMUX:-not found (terminal tests will be skipped)}
+    tmux:         ${TMUX_PROG:-not found (terminal tests will be skipped)}
 ])

@@ -8,7 +8,10 @@
 # test model (tests/data/tui-model.ini as models/seated-torso.ini) and the
 # shipped targets, with HOME and XDG_STATE_HOME in the temporary directory.
 
-TMUX_BIN=${TORSOLAB_TMUX:-$(command -v tmux 2>/dev/null)}
+# (configure's choice, else the PATH's: a TORSOLAB_TMUX that is no program,
+# say a tmux session's socket from an older configure, is not a reason to skip)
+TMUX_BIN=${TORSOLAB_TMUX:-}
+[ -n "$TMUX_BIN" ] && [ -x "$TMUX_BIN" ] || TMUX_BIN=$(command -v tmux 2>/dev/null)
 if [ -z "$TMUX_BIN" ] || [ ! -x "$TMUX_BIN" ]; then
 	echo "tmux not found: terminal tests skipped"
 	exit 77
